@@ -171,6 +171,12 @@ pub struct HullSection {
     pub wing_position_m: f64,
     /// Wing thickness, m.
     pub wing_thickness_m: f64,
+    /// Vertical tail fin height above the hull, m (0: no fin).
+    pub fin_height_m: f64,
+    /// Vertical fin chord, m.
+    pub fin_chord_m: f64,
+    /// Nose to the fin's leading edge, m.
+    pub fin_position_m: f64,
     /// Water density, kg/m^3.
     pub water_density_kg_m3: f64,
 }
@@ -190,6 +196,9 @@ impl Default for HullSection {
             wing_tip_chord_m: p.wing_tip_chord,
             wing_position_m: p.wing_position,
             wing_thickness_m: p.wing_thickness,
+            fin_height_m: p.fin_height,
+            fin_chord_m: p.fin_chord,
+            fin_position_m: p.fin_position,
             water_density_kg_m3: 1025.0,
         }
     }
@@ -210,6 +219,9 @@ impl HullSection {
             wing_tip_chord: self.wing_tip_chord_m,
             wing_position: self.wing_position_m,
             wing_thickness: self.wing_thickness_m,
+            fin_height: self.fin_height_m,
+            fin_chord: self.fin_chord_m,
+            fin_position: self.fin_position_m,
         }
         .validated()
     }

@@ -5,7 +5,8 @@
 //! that of the prolate spheroid of the same length and diameter (Lamb's k1).
 //! The matrix A is 6 x 6 over nu = (u, v, w, p, q, r) about a reference
 //! point on the axis, from the kinetic energy nu^T A nu / 2 of the fluid:
-//! a section at x moves with v + x r sideways and w - x q vertically.
+//! a section at x moves with v + x r sideways and w - x q vertically. The
+//! vertical tail fin adds its sway strips (a flat plate with its image).
 //!
 //! The bow's deflection is not in A (a few per cent of the sections move by
 //! a few degrees); it enters through the forces of the hydrodynamic model.
@@ -43,7 +44,8 @@ pub fn volume(p: &HullParams) -> f64 {
     );
     let (r, b) = (0.5 * p.diameter, 0.5 * p.wing_span);
     let wings = 2.0 * integrate(|y| p.chord(y), r, b, 400) * p.wing_thickness;
-    body + wings
+    let fin = p.fin_height * p.fin_chord * p.wing_thickness;
+    body + wings + fin
 }
 
 /// Lamb's axial added-mass coefficient k1 of a prolate spheroid of length
@@ -86,6 +88,20 @@ pub fn added_mass(p: &HullParams, rho: f64, x_ref: f64) -> Result<Matrix6<f64>, 
     m[(5, 1)] = m1;
     m[(2, 4)] = -(m1 + w0 * xw);
     m[(4, 2)] = m[(2, 4)];
+    // The vertical fin: a plate of height h with its image in the hull
+    // carries rho pi h^2 / 2 per unit chord in sway, at its centre (x_f, z_f);
+    // a point there sways with v + x_f r - z_f p (a rank-one addition).
+    if p.fin_height > 0.0 {
+        let mf = 0.5 * rho * std::f64::consts::PI * p.fin_height.powi(2) * p.fin_chord;
+        let xf = -p.fin_position - 0.5 * p.fin_chord - x_ref;
+        let zf = -(p.radius(p.fin_position + 0.5 * p.fin_chord) + 0.5 * p.fin_height);
+        let g = [(1, 1.0), (5, xf), (3, -zf)];
+        for &(i, gi) in &g {
+            for &(j, gj) in &g {
+                m[(i, j)] += mf * gi * gj;
+            }
+        }
+    }
     if m.cholesky().is_none() {
         return Err(AddedMassError::NotPositiveDefinite);
     }

@@ -6,17 +6,26 @@
 //! derived instead and says so).
 //!
 //! Body axes forward-right-down, loads about the reference point `x_ref` on
-//! the axis. With V the flow speed relative to the hull, the angle of attack
-//! a = atan2(w, u) and sideslip b = asin(v / V):
+//! the axis. Every element computes its load from the flow at its own point
+//! (v + omega x r), so body rates damp through the same terms that resist
+//! incidence (quasi-steady), and every quasi-steady load either opposes its
+//! point's velocity or is normal to it (the loads never feed energy in).
 //! * skin friction: ITTC-57 C_f = 0.075 / (log10 Re - 2)^2 on the wetted area,
 //!   with Hoerner's form factor 1 + 1.5 (d/L)^1.5 + 7 (d/L)^3, plus the
-//!   wings' profile drag 2 C_f (1 + 2 t/c);
-//! * wing lift (both wings as one of aspect ratio A): Helmbold's
-//!   C_La = 2 pi A / (2 + sqrt(A^2 + 4)), at the quarter chord;
-//! * hull normal force: potential slender-body (Munk) lift is zero on a
-//!   closed body but its moment is not: M = -(A33 - A11) u w (and
-//!   N = (A22 - A11) u v), plus Allen-Perkins cross-flow drag
-//!   C_dc = 1.2 on the planform, at the planform centroid;
+//!   wings' and the fin's profile drag 2 C_f (1 + 2 t/c), along -velocity;
+//! * wing lift: each wing panel at its area centroid (quarter chord), with
+//!   the lift slope of the whole wing's aspect ratio A by Helmbold,
+//!   C_La = 2 pi A / (2 + sqrt(A^2 + 4)), capped at +-12 deg of incidence
+//!   (stall), plus induced drag C_L^2 / (pi A);
+//! * the vertical tail fin: the same, with the effective aspect ratio 2h/c
+//!   (the hull acts as a reflection plane);
+//! * hull cross-flow drag (Allen-Perkins, C_dc = 1.2) in strips over the
+//!   planform, each strip with its own cross-flow v + x r, w - x q;
+//! * the potential (Munk) loads are those of the added mass: -C_A(nu) nu
+//!   (Kirchhoff), in steady flow the destabilising moments
+//!   M = (A33 - A11) u w and N = -(A22 - A11) u v. [`SlenderBodyModel::loads`]
+//!   includes them (the steady tables of Fig 5); [`SlenderBodyModel::quasi_steady`]
+//!   leaves them out, for a 6-DOF model that carries C_A itself;
 //! * the bow: deflected by (alpha, beta) its axis makes an incidence with the
 //!   flow; slender-body theory gives the potential normal force
 //!   rho V^2 A_base sin(d) cos(d) at the centroid of dA/dx over the bow, plus
@@ -24,12 +33,16 @@
 //!   yaw from beta, pitch from alpha, adding linearly at small angles, as the
 //!   paper's Fig 5 finds.
 //!
-//! Damping from body rates uses the same cross-flow strips (quasi-steady).
+//! Departure from session 1's model: the Munk moments had the stabilising
+//! sign there (-(A33 - A11) u w); the potential moment of a streamlined body
+//! turns it further into the flow (Fossen 2011, Sect. 6.3.1; Newman 1977,
+//! Sect. 4.15), so the sign is now the destabilising one.
 
 use crate::added_mass::added_mass;
 use crate::hull::HullParams;
 use crate::mesh::bow_rotation_body;
 use hugmb_mechanism::Attitude;
+use nalgebra::Matrix6;
 
 /// Forces and moments on the hull, body axes, N and N m.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -40,10 +53,27 @@ pub struct Loads6 {
     pub moment: [f64; 3],
 }
 
+impl Loads6 {
+    /// Adds the force `f` acting at point `r` (relative to the reference).
+    pub fn add_at(&mut self, r: [f64; 3], f: [f64; 3]) {
+        let m = cross(r, f);
+        for k in 0..3 {
+            self.force[k] += f[k];
+            self.moment[k] += m[k];
+        }
+    }
+
+    /// The loads as a 6-vector (X, Y, Z, K, M, N).
+    pub fn to_array(&self) -> [f64; 6] {
+        let (f, m) = (self.force, self.moment);
+        [f[0], f[1], f[2], m[0], m[1], m[2]]
+    }
+}
+
 /// The flow the hull sees.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Flow {
-    /// Relative velocity (u, v, w), m/s.
+    /// Relative velocity (u, v, w) of the reference point, m/s.
     pub velocity: [f64; 3],
     /// Body rates (p, q, r), rad/s.
     pub rates: [f64; 3],
@@ -61,6 +91,71 @@ impl Flow {
             rates: [0.0; 3],
         }
     }
+
+    /// Velocity of the point `r` (relative to the reference) of the body.
+    pub fn at(&self, r: [f64; 3]) -> [f64; 3] {
+        let w = cross(self.rates, r);
+        [
+            self.velocity[0] + w[0],
+            self.velocity[1] + w[1],
+            self.velocity[2] + w[2],
+        ]
+    }
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn norm(a: [f64; 3]) -> f64 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+/// The bow's pose, with its rotation evaluated once (a vehicle model holds
+/// it over a time step).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BowPose {
+    /// The attitude.
+    pub attitude: Attitude,
+    /// The stroke s, m.
+    pub s: f64,
+    rot: [[f64; 3]; 3],
+}
+
+impl BowPose {
+    /// The bow at attitude `att` and stroke `s` (m).
+    pub fn new(att: Attitude, s: f64) -> Self {
+        BowPose {
+            attitude: att,
+            s,
+            rot: bow_rotation_body(att),
+        }
+    }
+
+    /// The bow's rotation in body components.
+    pub fn rotation(&self) -> [[f64; 3]; 3] {
+        self.rot
+    }
+}
+
+/// Number of cross-flow strips along the hull.
+const STRIPS: usize = 24;
+/// Stall cap on a lifting surface's incidence, rad (12 deg).
+const STALL: f64 = 0.2094;
+/// Allen-Perkins cross-flow drag coefficient of a circular section.
+const CDC: f64 = 1.2;
+
+/// A lifting surface: area, lift slope, aspect ratio and point of action.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Surface {
+    area: f64,
+    cla: f64,
+    ar: f64,
+    at: [f64; 3],
 }
 
 /// The model: the hull's geometry and what is derived from it once.
@@ -74,15 +169,15 @@ pub struct SlenderBodyModel {
     pub nu: f64,
     /// Reference point on the axis (body x), m.
     pub x_ref: f64,
-    a11: f64,
-    a22: f64,
-    a33: f64,
+    added: Matrix6<f64>,
     wetted: f64,
-    planform: f64,
-    planform_x: f64,
+    friction_area: f64,
     wing_area: f64,
     wing_cla: f64,
-    wing_x: f64,
+    wings: [Surface; 2],
+    fin: Option<Surface>,
+    strip_x: [f64; STRIPS],
+    strip_area: [f64; STRIPS],
     bow_base_area: f64,
     bow_cp: f64,
     bow_planform: f64,
@@ -98,14 +193,16 @@ fn trap<F: Fn(f64) -> f64>(f: F, a: f64, b: f64, n: usize) -> f64 {
     s * h
 }
 
+fn helmbold(ar: f64) -> f64 {
+    2.0 * std::f64::consts::PI * ar / (2.0 + (ar * ar + 4.0).sqrt())
+}
+
 impl SlenderBodyModel {
     /// Derives the model's coefficients from a (validated) hull.
     pub fn new(hull: HullParams, rho: f64, x_ref: f64) -> Self {
         let p = hull;
         let n = 2000;
-        let am = added_mass(&p, rho, x_ref)
-            .map(|m| (m[(0, 0)], m[(1, 1)], m[(2, 2)]))
-            .unwrap_or((0.0, 0.0, 0.0));
+        let added = added_mass(&p, rho, x_ref).unwrap_or_else(|_| Matrix6::zeros());
         let l = p.length;
         let a = p.bow_length();
         // Wetted area of the body of revolution (slope term included).
@@ -121,13 +218,42 @@ impl SlenderBodyModel {
             l,
             n,
         );
-        let planform = trap(|x| 2.0 * p.radius(x), 0.0, l, n);
-        let planform_x = -trap(|x| 2.0 * p.radius(x) * x, 0.0, l, n) / planform;
         let (r, b) = (0.5 * p.diameter, 0.5 * p.wing_span);
         let wing_area = 2.0 * trap(|y| p.chord(y), r, b, 400);
         let ar = (2.0 * (b - r)).powi(2) / wing_area;
-        let wing_cla = 2.0 * std::f64::consts::PI * ar / (2.0 + (ar * ar + 4.0).sqrt());
-        let wing_x = -p.wing_position - 0.25 * p.wing_root_chord;
+        let wing_cla = helmbold(ar);
+        // Each panel at its area centroid, on the quarter-chord line.
+        let y_c = trap(|y| p.chord(y) * y, r, b, 400) / (0.5 * wing_area);
+        let wing_x = -p.wing_position - 0.25 * p.wing_root_chord - x_ref;
+        let panel = |side: f64| Surface {
+            area: 0.5 * wing_area,
+            cla: wing_cla,
+            ar,
+            at: [wing_x, side * y_c, 0.0],
+        };
+        let fin = (p.fin_height > 0.0).then(|| {
+            let xi = p.fin_position + 0.25 * p.fin_chord;
+            let far = 2.0 * p.fin_height / p.fin_chord;
+            Surface {
+                area: p.fin_height * p.fin_chord,
+                cla: helmbold(far),
+                ar: far,
+                at: [
+                    -xi - x_ref,
+                    0.0,
+                    -(p.radius(p.fin_position + 0.5 * p.fin_chord) + 0.5 * p.fin_height),
+                ],
+            }
+        });
+        let dx = l / STRIPS as f64;
+        let mut strip_x = [0.0; STRIPS];
+        let mut strip_area = [0.0; STRIPS];
+        for k in 0..STRIPS {
+            let (x0, x1) = (k as f64 * dx, (k + 1) as f64 * dx);
+            strip_area[k] = trap(|x| 2.0 * p.radius(x), x0, x1, 40);
+            strip_x[k] =
+                -trap(|x| 2.0 * p.radius(x) * x, x0, x1, 40) / strip_area[k].max(1e-15) - x_ref;
+        }
         let base = std::f64::consts::PI * p.radius(a).powi(2);
         // Centre of the potential normal force on the bow: centroid of dA/dx.
         let da = |x: f64| {
@@ -137,20 +263,30 @@ impl SlenderBodyModel {
         let bow_cp = -trap(|x| da(x) * x, 0.0, a, n) / trap(da, 0.0, a, n).max(1e-12);
         let bow_planform = trap(|x| 2.0 * p.radius(x), 0.0, a, n);
         let bow_planform_x = -trap(|x| 2.0 * p.radius(x) * x, 0.0, a, n) / bow_planform.max(1e-12);
+        let fr = p.diameter / p.length;
+        let form = 1.0 + 1.5 * fr.powf(1.5) + 7.0 * fr.powi(3);
+        let fin_area = if p.fin_height > 0.0 {
+            2.0 * (1.0 + 2.0 * p.wing_thickness / p.fin_chord) * p.fin_height * p.fin_chord
+        } else {
+            0.0
+        };
+        let friction_area = form * wetted
+            + 2.0 * (1.0 + 2.0 * p.wing_thickness / p.wing_root_chord) * wing_area
+            + fin_area;
         SlenderBodyModel {
             hull: p,
             rho,
             nu: 1.19e-6,
             x_ref,
-            a11: am.0,
-            a22: am.1,
-            a33: am.2,
+            added,
             wetted,
-            planform,
-            planform_x,
+            friction_area,
             wing_area,
             wing_cla,
-            wing_x,
+            wings: [panel(1.0), panel(-1.0)],
+            fin,
+            strip_x,
+            strip_area,
             bow_base_area: base,
             bow_cp,
             bow_planform,
@@ -163,65 +299,69 @@ impl SlenderBodyModel {
         self.wing_cla
     }
 
-    /// Zero-incidence drag coefficient on the frontal area at speed V.
+    /// The added-mass matrix about the reference point (strip theory).
+    pub fn added_mass(&self) -> Matrix6<f64> {
+        self.added
+    }
+
+    /// Zero-incidence drag area (drag coefficient times its area), m^2, at
+    /// speed V.
     pub fn drag_area(&self, speed: f64) -> f64 {
-        let p = &self.hull;
-        let re = (speed.abs().max(1e-3) * p.length / self.nu).max(1e3);
+        let re = (speed.abs().max(1e-3) * self.hull.length / self.nu).max(1e3);
+        // ITTC-57 on the wetted area with the form factor, plus the wings'
+        // and the fin's profile drag 2 C_f (1 + 2 t/c) (folded into
+        // `friction_area` once).
         let cf = 0.075 / (re.log10() - 2.0).powi(2);
-        let fr = p.diameter / p.length;
-        let form = 1.0 + 1.5 * fr.powf(1.5) + 7.0 * fr.powi(3);
-        cf * form * self.wetted
-            + 2.0 * cf * (1.0 + 2.0 * p.wing_thickness / p.wing_root_chord) * self.wing_area
+        cf * self.friction_area
+    }
+
+    /// The hull's wetted area (body of revolution), m^2.
+    pub fn wetted_area(&self) -> f64 {
+        self.wetted
     }
 
     /// The bow's loads alone (about the reference point), for flow `f` and a
     /// bow at attitude `bow` and stroke `s`.
     pub fn bow_loads(&self, f: &Flow, bow: Attitude, s: f64) -> Loads6 {
-        let v = f.velocity;
-        let speed = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        self.bow_loads_at(f, &BowPose::new(bow, s))
+    }
+
+    fn bow_loads_at(&self, f: &Flow, bow: &BowPose) -> Loads6 {
+        let rot = bow.rot;
+        let axis = [rot[0][0], rot[1][0], rot[2][0]];
+        // Points of action, rotated with the bow about U and moved by s.
+        let u = -self.hull.bow_length();
+        let at = |x: f64| {
+            let d = x - u;
+            [
+                u + rot[0][0] * d + bow.s - self.x_ref,
+                rot[1][0] * d,
+                rot[2][0] * d,
+            ]
+        };
+        let (p1, p2) = (at(self.bow_cp), at(self.bow_planform_x));
+        let v = f.at(p2);
+        let speed = norm(v);
         if speed == 0.0 {
             return Loads6::default();
         }
-        let rot = bow_rotation_body(bow);
-        let axis = [rot[0][0], rot[1][0], rot[2][0]];
-        // Relative flow along -velocity; the bow's incidence vector is the
-        // flow's component normal to the bow axis.
+        // The bow's incidence vector is the flow's component normal to its axis.
         let ua = (v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2]) / speed;
         let normal = [
             v[0] / speed - ua * axis[0],
             v[1] / speed - ua * axis[1],
             v[2] / speed - ua * axis[2],
         ];
-        let sin_d = (normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]).sqrt();
+        let sin_d = norm(normal);
         let q = 0.5 * self.rho * speed * speed;
-        // Potential (slender body) + cross-flow (Cdc = 1.2) normal force,
-        // opposing the normal flow component.
+        // Potential (slender body) + cross-flow normal force, opposing the
+        // normal flow component.
         let n_pot = 2.0 * q * self.bow_base_area * ua;
-        let n_cf = q * 1.2 * self.bow_planform * sin_d;
-        let mag = n_pot + n_cf;
-        let force = [-mag * normal[0], -mag * normal[1], -mag * normal[2]];
-        // Points of action, rotated with the bow about U and moved by s.
-        let u = -self.hull.bow_length();
-        let at = |x: f64| {
-            let d = x - u;
-            [u + rot[0][0] * d + s, rot[1][0] * d, rot[2][0] * d]
-        };
-        let (p1, p2) = (at(self.bow_cp), at(self.bow_planform_x));
-        let fp = [-n_pot * normal[0], -n_pot * normal[1], -n_pot * normal[2]];
-        let fc = [-n_cf * normal[0], -n_cf * normal[1], -n_cf * normal[2]];
-        let mo = |p: [f64; 3], f: [f64; 3]| {
-            let r = [p[0] - self.x_ref, p[1], p[2]];
-            [
-                r[1] * f[2] - r[2] * f[1],
-                r[2] * f[0] - r[0] * f[2],
-                r[0] * f[1] - r[1] * f[0],
-            ]
-        };
-        let (m1, m2) = (mo(p1, fp), mo(p2, fc));
-        Loads6 {
-            force,
-            moment: [m1[0] + m2[0], m1[1] + m2[1], m1[2] + m2[2]],
-        }
+        let n_cf = q * CDC * self.bow_planform * sin_d;
+        let mut out = Loads6::default();
+        out.add_at(p1, [-n_pot * normal[0], -n_pot * normal[1], -n_pot * normal[2]]);
+        out.add_at(p2, [-n_cf * normal[0], -n_cf * normal[1], -n_cf * normal[2]]);
+        out
     }
 
     /// The bow's moment about U (mechanism frame components about x0 and
@@ -234,51 +374,103 @@ impl SlenderBodyModel {
         [-l.moment[1], -l.moment[2]]
     }
 
-    /// All hydrodynamic loads (hull, wings, bow) for flow `f` and bow pose.
-    pub fn loads(&self, f: &Flow, bow: Attitude, s: f64) -> Loads6 {
-        let [u, v, w] = f.velocity;
-        let speed = (u * u + v * v + w * w).sqrt();
-        let q = 0.5 * self.rho * speed * speed;
-        let mut out = self.bow_loads(f, bow, s);
+    /// A lifting surface's loads; `vertical`: a fin (lift along y).
+    fn surface(&self, f: &Flow, s: &Surface, vertical: bool, out: &mut Loads6) {
+        let v = f.at(s.at);
+        let speed = norm(v);
         if speed == 0.0 {
+            return;
+        }
+        // In-plane component (x-z for a wing, x-y for the fin).
+        let k = if vertical { 1 } else { 2 };
+        let vp = (v[0] * v[0] + v[k] * v[k]).sqrt();
+        let inc = v[k].atan2(v[0]);
+        let cl = s.cla * inc.clamp(-STALL, STALL);
+        let q = 0.5 * self.rho;
+        let lift = q * vp * vp * s.area * cl;
+        // Normal to the in-plane velocity, against the incidence.
+        let mut force = [0.0; 3];
+        if vp > 0.0 {
+            force[0] = lift * v[k] / vp;
+            force[k] = -lift * v[0] / vp;
+        }
+        // Induced drag along -velocity.
+        let di = q * speed * s.area * cl * cl / (std::f64::consts::PI * s.ar);
+        for j in 0..3 {
+            force[j] -= di * v[j];
+        }
+        out.add_at(s.at, force);
+    }
+
+    /// The viscous and lifting loads (everything but the potential,
+    /// added-mass loads): drag, wings, fin, hull cross-flow, the bow.
+    pub fn quasi_steady(&self, f: &Flow, bow: &BowPose) -> Loads6 {
+        let mut out = self.bow_loads_at(f, bow);
+        let vel = f.velocity;
+        let speed = norm(vel);
+        if speed == 0.0 && norm(f.rates) == 0.0 {
             return out;
         }
-        let aoa = w.atan2(u);
-        let beta = (v / speed).clamp(-1.0, 1.0).asin();
-        // Drag along -velocity.
-        let d = q * self.drag_area(speed);
-        for k in 0..3 {
-            out.force[k] -= d * f.velocity[k] / speed;
+        // Drag along -velocity at the reference point.
+        let d = 0.5 * self.rho * speed * self.drag_area(speed);
+        out.force[0] -= d * vel[0];
+        out.force[1] -= d * vel[1];
+        out.force[2] -= d * vel[2];
+        for w in &self.wings {
+            self.surface(f, w, false, &mut out);
         }
-        // Wing lift, perpendicular to the flow in the x-z plane.
-        let lw = q * self.wing_area * self.wing_cla * aoa;
-        let (ca, sa) = (aoa.cos(), aoa.sin());
-        out.force[0] += lw * sa;
-        out.force[2] -= lw * ca;
-        out.moment[1] += -(self.wing_x - self.x_ref) * (-lw * ca);
-        // Hull: Munk moments and cross-flow drag at the planform centroid.
-        out.moment[1] += -(self.a33 - self.a11) * u * w;
-        out.moment[2] += (self.a22 - self.a11) * u * v;
-        let cf = q * 1.2 * self.planform;
-        let (fz, fy) = (-cf * sa * sa.abs(), -cf * beta.sin() * beta.sin().abs());
-        out.force[2] += fz;
-        out.force[1] += fy;
-        let dx = self.planform_x - self.x_ref;
-        out.moment[1] += -dx * fz;
-        out.moment[2] += dx * fy;
-        // Rate damping from the cross-flow strips (quasi-steady).
+        if let Some(fin) = &self.fin {
+            self.surface(f, fin, true, &mut out);
+        }
+        // Hull cross-flow, strip by strip.
         let [_, qr, rr] = f.rates;
-        let k2 = 0.5
-            * self.rho
-            * 1.2
-            * trap(
-                |x| 2.0 * self.hull.radius(x) * (-x - self.x_ref).powi(2) * (-x - self.x_ref).abs(),
-                0.0,
-                self.hull.length,
-                400,
-            );
-        out.moment[1] -= k2 * qr * qr.abs();
-        out.moment[2] -= k2 * rr * rr.abs();
+        let k = 0.5 * self.rho * CDC;
+        for j in 0..STRIPS {
+            let x = self.strip_x[j];
+            let (vy, vz) = (vel[1] + rr * x, vel[2] - qr * x);
+            let c = k * self.strip_area[j] * (vy * vy + vz * vz).sqrt();
+            let (fy, fz) = (-c * vy, -c * vz);
+            out.force[1] += fy;
+            out.force[2] += fz;
+            out.moment[1] -= x * fz;
+            out.moment[2] += x * fy;
+        }
+        out
+    }
+
+    /// The potential loads of the added mass, -C_A(nu) nu (Kirchhoff: with
+    /// (a, b) = A nu, force -omega x a, moment -(omega x b + v x a)).
+    pub fn potential(&self, f: &Flow) -> Loads6 {
+        let nu = nalgebra::Vector6::new(
+            f.velocity[0],
+            f.velocity[1],
+            f.velocity[2],
+            f.rates[0],
+            f.rates[1],
+            f.rates[2],
+        );
+        let m = self.added * nu;
+        let (a, b) = ([m[0], m[1], m[2]], [m[3], m[4], m[5]]);
+        let (wa, wb, va) = (
+            cross(f.rates, a),
+            cross(f.rates, b),
+            cross(f.velocity, a),
+        );
+        Loads6 {
+            force: [-wa[0], -wa[1], -wa[2]],
+            moment: [-(wb[0] + va[0]), -(wb[1] + va[1]), -(wb[2] + va[2])],
+        }
+    }
+
+    /// All hydrodynamic loads in steady flow (hull, wings, fin, bow, and
+    /// the potential moments), for flow `f` and bow pose (the Fig 5 tables).
+    pub fn loads(&self, f: &Flow, bow: Attitude, s: f64) -> Loads6 {
+        let mut out = self.quasi_steady(f, &BowPose::new(bow, s));
+        let p = self.potential(f);
+        for k in 0..3 {
+            out.force[k] += p.force[k];
+            out.moment[k] += p.moment[k];
+        }
         out
     }
 }

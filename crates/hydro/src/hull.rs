@@ -59,6 +59,12 @@ pub struct HullParams {
     pub wing_position: f64,
     /// Wing thickness, m.
     pub wing_thickness: f64,
+    /// Height of the vertical tail fin above the hull's top, m (0: no fin).
+    pub fin_height: f64,
+    /// Chord of the vertical fin, m.
+    pub fin_chord: f64,
+    /// Distance from the nose to the fin's leading edge, m.
+    pub fin_position: f64,
 }
 
 impl HullParams {
@@ -111,6 +117,25 @@ impl HullParams {
                 value: self.wing_position,
                 allowed: "the wing root within the body length",
             });
+        }
+        if !(self.fin_height >= 0.0 && self.fin_height.is_finite()) {
+            return Err(HullError::Field {
+                field: "fin_height_m",
+                value: self.fin_height,
+                allowed: "a finite number >= 0 (0: no fin)",
+            });
+        }
+        if self.fin_height > 0.0 {
+            pos("fin_chord_m", self.fin_chord)?;
+            if !(self.fin_position >= self.bow_length()
+                && self.fin_position + self.fin_chord <= self.length)
+            {
+                return Err(HullError::Field {
+                    field: "fin_position_m",
+                    value: self.fin_position,
+                    allowed: "the fin behind the bow and within the body length",
+                });
+            }
         }
         if self.wing_span <= self.diameter {
             return Err(HullError::Field {
@@ -169,7 +194,15 @@ impl Default for HullParams {
     /// for hybrid gliders), an ellipsoidal bow of 1/8 of the length (0.2 m, the
     /// mechanism's assumed U-to-apex distance Ls), a 0.3 m Myring tail closing
     /// to a 10 deg half-angle, 1.0 m span trapezoidal wings (0.15 / 0.08 m
-    /// chord, 10 mm thick) with their root leading edge 0.7 m from the nose.
+    /// chord, 10 mm thick) with their root leading edge 0.85 m from the nose
+    /// (the quarter chord 0.14 m aft of the centre of buoyancy), and a
+    /// vertical tail fin 0.2 m high with a 0.2 m chord from 1.3 m (a hybrid
+    /// glider's usual rudder fin). Wing station and fin size are the
+    /// smallest (in 0.05 m and 0.02 m steps) that make the straight run
+    /// stable from 0.25 to 1.5 m/s: the potential (Munk) moments of a
+    /// slender hull are destabilising in pitch and yaw, and with the wing at
+    /// 0.7 m or a 0.18 m fin the linearised vehicle has an eigenvalue with a
+    /// positive real part (test `straight_run_is_stable` in hugmb-vehicle).
     fn default() -> Self {
         HullParams {
             length: 1.6,
@@ -181,8 +214,11 @@ impl Default for HullParams {
             wing_span: 1.0,
             wing_root_chord: 0.15,
             wing_tip_chord: 0.08,
-            wing_position: 0.7,
+            wing_position: 0.85,
             wing_thickness: 0.01,
+            fin_height: 0.2,
+            fin_chord: 0.2,
+            fin_position: 1.3,
         }
     }
 }

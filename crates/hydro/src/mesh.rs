@@ -118,6 +118,43 @@ fn wing(p: &HullParams, side: f64) -> Mesh {
     m
 }
 
+/// The vertical tail fin: a thin box standing on the hull's top (-z).
+fn fin(p: &HullParams) -> Mesh {
+    let mut m = Mesh::default();
+    if p.fin_height <= 0.0 {
+        return m;
+    }
+    let (x0, x1) = (-p.fin_position, -p.fin_position - p.fin_chord);
+    let root = -p.radius(p.fin_position + 0.5 * p.fin_chord) + 0.002;
+    let top = root - p.fin_height;
+    let h = 0.5 * p.wing_thickness;
+    // Corners on the +y side and the -y side: LE root, TE root, TE top, LE top.
+    let c = |y: f64| [[x0, y, root], [x1, y, root], [x1, y, top], [x0, y, top]];
+    let (a, b) = (c(h), c(-h));
+    let quad = |m: &mut Mesh, p: P3, q: P3, r: P3, t: P3| {
+        m.triangles.push([p, q, r]);
+        m.triangles.push([p, r, t]);
+    };
+    quad(&mut m, a[0], a[1], a[2], a[3]);
+    quad(&mut m, b[3], b[2], b[1], b[0]);
+    for i in 0..4 {
+        let j = (i + 1) % 4;
+        quad(&mut m, b[i], b[j], a[j], a[i]);
+    }
+    // Orient outward (the +y face's normal must point to +y).
+    let t = m.triangles[0];
+    let (u, v) = (
+        [t[1][0] - t[0][0], t[1][1] - t[0][1], t[1][2] - t[0][2]],
+        [t[2][0] - t[0][0], t[2][1] - t[0][1], t[2][2] - t[0][2]],
+    );
+    if u[2] * v[0] - u[0] * v[2] < 0.0 {
+        for t in &mut m.triangles {
+            t.swap(1, 2);
+        }
+    }
+    m
+}
+
 /// The hull's surface with the bow at attitude `att` and stroke `s` (m).
 pub fn hull_mesh(p: &HullParams, att: Attitude, s: f64, nx: usize, nt: usize) -> Mesh {
     let a = p.bow_length();
@@ -137,6 +174,7 @@ pub fn hull_mesh(p: &HullParams, att: Attitude, s: f64, nx: usize, nt: usize) ->
     m.triangles.extend(bow.triangles);
     m.triangles.extend(wing(p, 1.0).triangles);
     m.triangles.extend(wing(p, -1.0).triangles);
+    m.triangles.extend(fin(p).triangles);
     m
 }
 

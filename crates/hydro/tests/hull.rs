@@ -110,7 +110,10 @@ fn frame_map_directions() {
 
 #[test]
 fn added_mass_is_positive_definite_and_consistent() {
-    let p = HullParams::default();
+    let p = HullParams {
+        fin_height: 0.0,
+        ..HullParams::default()
+    };
     let rho = 1025.0;
     let m = added_mass(&p, rho, -0.8).unwrap();
     assert!((m - m.transpose()).amax() < 1e-12);
@@ -126,4 +129,47 @@ fn added_mass_is_positive_definite_and_consistent() {
     let k1 = lamb_k1(1.6, 0.2);
     assert!(k1 > 0.027 && k1 < 0.032, "k1(L/D = 8) = {k1}");
     assert!(lamb_k1(1.0, 0.2) > lamb_k1(1.6, 0.2));
+    // The fin adds sway, yaw and roll added mass, and keeps A positive definite.
+    let with_fin = added_mass(&HullParams::default(), rho, -0.8).unwrap();
+    assert!(with_fin[(1, 1)] > m[(1, 1)] && with_fin[(5, 5)] > m[(5, 5)]);
+    assert!(with_fin[(3, 3)] > m[(3, 3)] && with_fin.cholesky().is_some());
+    assert_eq!(with_fin[(2, 2)], m[(2, 2)]);
+}
+
+#[test]
+fn bad_fins_name_the_field() {
+    for (p, field) in [
+        (
+            HullParams {
+                fin_height: -0.1,
+                ..HullParams::default()
+            },
+            "fin_height_m",
+        ),
+        (
+            HullParams {
+                fin_position: 1.55,
+                ..HullParams::default()
+            },
+            "fin_position_m",
+        ),
+        (
+            HullParams {
+                fin_chord: 0.0,
+                ..HullParams::default()
+            },
+            "fin_chord_m",
+        ),
+    ] {
+        match p.validated() {
+            Err(HullError::Field { field: f, .. }) => assert_eq!(f, field),
+            other => panic!("{field}: {other:?}"),
+        }
+    }
+    let no_fin = HullParams {
+        fin_height: 0.0,
+        fin_chord: 0.0,
+        ..HullParams::default()
+    };
+    assert!(no_fin.validated().is_ok());
 }

@@ -1,0 +1,101 @@
+//! What the bow can do: a bow command (alpha, beta, s) is reachable when the
+//! mechanism's inverse kinematics (Eqs 3-6 to 3-14, hugmb-mechanism) has a
+//! solution whose cranks lie in the safe drive box (Sect. 3.2.2) and s lies
+//! in the stroke. Fixed manoeuvre commands that are out of reach are errors;
+//! a controller's commands are brought back to the reachable set along the
+//! ray from the last reachable command (bisection).
+
+use crate::params::VehicleError;
+use hugmb_mechanism::{Attitude, DriveBox, Geometry, inverse};
+
+/// A bow command.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BowCommand {
+    /// The attitude, rad.
+    pub attitude: Attitude,
+    /// The stroke, m.
+    pub s: f64,
+}
+
+impl BowCommand {
+    /// The home pose.
+    pub const HOME: BowCommand = BowCommand {
+        attitude: Attitude::ZERO,
+        s: 0.0,
+    };
+
+    /// A command in radians and metres.
+    pub fn new(alpha: f64, beta: f64, s: f64) -> Self {
+        BowCommand {
+            attitude: Attitude::new(alpha, beta),
+            s,
+        }
+    }
+
+    fn lerp(a: BowCommand, b: BowCommand, t: f64) -> BowCommand {
+        BowCommand::new(
+            a.attitude.alpha + t * (b.attitude.alpha - a.attitude.alpha),
+            a.attitude.beta + t * (b.attitude.beta - a.attitude.beta),
+            a.s + t * (b.s - a.s),
+        )
+    }
+}
+
+/// The mechanism's reach.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BowEnvelope {
+    /// The mechanism.
+    pub geometry: Geometry,
+    /// The safe drive box.
+    pub drive_box: DriveBox,
+}
+
+impl BowEnvelope {
+    /// Why a command is out of reach, or `Ok`.
+    pub fn check(&self, c: BowCommand) -> Result<(), VehicleError> {
+        let err = |why: String| VehicleError::Unreachable {
+            alpha_deg: c.attitude.alpha.to_degrees(),
+            beta_deg: c.attitude.beta.to_degrees(),
+            s_mm: c.s * 1e3,
+            why,
+        };
+        if !(c.s >= self.geometry.s_min() && c.s <= self.geometry.s_max()) {
+            return Err(err(format!(
+                "s outside the stroke {:.1}..{:.1} mm",
+                self.geometry.s_min() * 1e3,
+                self.geometry.s_max() * 1e3
+            )));
+        }
+        let d = inverse(&self.geometry, c.attitude, c.s).map_err(|e| err(e.to_string()))?;
+        if !self.drive_box.contains(d) {
+            return Err(err(format!(
+                "the cranks would be at theta1 = {:.1} deg, theta2 = {:.1} deg, outside the safe drive box theta1 {:.1}..{:.1}, theta2 {:.1}..{:.1} deg",
+                d.theta1.to_degrees(),
+                d.theta2.to_degrees(),
+                self.drive_box.theta1.0.to_degrees(),
+                self.drive_box.theta1.1.to_degrees(),
+                self.drive_box.theta2.0.to_degrees(),
+                self.drive_box.theta2.1.to_degrees()
+            )));
+        }
+        Ok(())
+    }
+
+    /// The reachable command closest to `to` along the segment from `from`
+    /// (which must be reachable; if it is not, `from` is returned unchanged).
+    pub fn clamp_toward(&self, from: BowCommand, to: BowCommand) -> BowCommand {
+        if self.check(to).is_ok() || self.check(from).is_err() {
+            return if self.check(to).is_ok() { to } else { from };
+        }
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..24 {
+            let mid = 0.5 * (lo + hi);
+            if self.check(BowCommand::lerp(from, to, mid)).is_ok() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        BowCommand::lerp(from, to, lo)
+    }
+}

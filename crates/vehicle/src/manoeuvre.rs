@@ -1,0 +1,833 @@
+//! The manoeuvres of the paper's Sects. 2.3 and 5, and their metrics:
+//! a steady turn at a fixed bow beta (turning radius, beside Fig 11-12),
+//! the sawtooth glide with and without the bow's pitch (the steepest pitch,
+//! beside 43.8 and 61.3 deg), a spiral with alpha and beta together, and
+//! depth hold with bow-pitch compensation and the propeller (beside "within
+//! 0.1 m over 1200 s").
+//!
+//! The autopilot: a PI speed loop on the propeller (with the straight-run
+//! drag as feed-forward), and for depth an outer PID from depth error to a
+//! pitch command and an inner PD from pitch error to the bow's alpha
+//! (alpha > 0 pitches the bow, and so the vehicle, down).
+
+use crate::envelope::{BowCommand, BowEnvelope};
+use crate::model::{Actuators, StateVec, Vehicle, euler, state};
+use crate::params::VehicleError;
+use crate::sim::{Sample, Sim};
+use crate::steady::{SteadyGlide, steady_glide};
+use serde::{Deserialize, Serialize};
+
+/// Autopilot gains (SI, rad).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Autopilot {
+    /// Speed loop: thrust per m/s of speed error, N s/m.
+    pub speed_kp: f64,
+    /// Speed loop: thrust per m of integrated speed error, N/m.
+    pub speed_ki: f64,
+    /// Depth loop: pitch command per m of depth error, rad/m.
+    pub depth_kp: f64,
+    /// Depth loop: integral gain, rad/(m s).
+    pub depth_ki: f64,
+    /// Depth loop: pitch command per m/s of depth rate, rad s/m.
+    pub depth_kd: f64,
+    /// Largest pitch command, rad.
+    pub max_pitch: f64,
+    /// Pitch loop: bow alpha per rad of pitch error.
+    pub pitch_kp: f64,
+    /// Pitch loop: bow alpha per rad/s of pitch rate, s.
+    pub pitch_kd: f64,
+    /// Largest bow alpha the autopilot asks for, rad.
+    pub max_bow_alpha: f64,
+}
+
+impl Default for Autopilot {
+    /// Gains chosen by hand on the linearised vehicle at 0.5 m/s (pitch
+    /// loop first, then depth, each about a decade slower than the one
+    /// inside it); not tuned to the paper's depth band.
+    fn default() -> Self {
+        Autopilot {
+            speed_kp: 20.0,
+            speed_ki: 4.0,
+            depth_kp: 0.3,
+            depth_ki: 0.01,
+            depth_kd: 1.0,
+            max_pitch: 20f64.to_radians(),
+            pitch_kp: 2.0,
+            pitch_kd: 2.0,
+            max_bow_alpha: 30f64.to_radians(),
+        }
+    }
+}
+
+/// PI speed hold on the propeller.
+#[derive(Clone, Copy, Debug)]
+struct SpeedHold {
+    target: f64,
+    feed: f64,
+    integral: f64,
+}
+
+impl SpeedHold {
+    fn new(v: &Vehicle, target: f64) -> Self {
+        SpeedHold {
+            target,
+            feed: 0.5 * v.rho * target * target * v.hydro.drag_area(target),
+            integral: 0.0,
+        }
+    }
+
+    fn thrust(&mut self, ap: &Autopilot, v: &Vehicle, u: f64, dt: f64) -> f64 {
+        let e = self.target - u;
+        let t = self.feed + ap.speed_kp * e + ap.speed_ki * self.integral;
+        // Integrate only while the thruster is not saturated.
+        if (t > 0.0 || e > 0.0) && (t < v.params.thrust_max || e < 0.0) {
+            self.integral += e * dt;
+        }
+        t
+    }
+}
+
+/// Least-squares circle through points (Kasa's fit): centre and radius.
+pub fn fit_circle(pts: &[(f64, f64)]) -> Option<((f64, f64), f64)> {
+    if pts.len() < 3 {
+        return None;
+    }
+    // x^2 + y^2 + D x + E y + F = 0.
+    let mut a = nalgebra::Matrix3::<f64>::zeros();
+    let mut b = nalgebra::Vector3::<f64>::zeros();
+    for &(x, y) in pts {
+        let row = nalgebra::Vector3::new(x, y, 1.0);
+        let rhs = -(x * x + y * y);
+        a += row * row.transpose();
+        b += row * rhs;
+    }
+    let s = a.lu().solve(&b)?;
+    let (cx, cy) = (-0.5 * s[0], -0.5 * s[1]);
+    let r2 = cx * cx + cy * cy - s[2];
+    (r2 > 0.0).then(|| ((cx, cy), r2.sqrt()))
+}
+
+/// A straight line fit y = a + b x with its coefficient of determination.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LineFit {
+    /// Intercept.
+    pub intercept: f64,
+    /// Slope.
+    pub slope: f64,
+    /// R^2.
+    pub r2: f64,
+}
+
+/// Least-squares line through (x, y).
+pub fn fit_line(x: &[f64], y: &[f64]) -> Option<LineFit> {
+    let n = x.len().min(y.len());
+    if n < 2 {
+        return None;
+    }
+    let (mx, my) = (
+        x[..n].iter().sum::<f64>() / n as f64,
+        y[..n].iter().sum::<f64>() / n as f64,
+    );
+    let sxx: f64 = x[..n].iter().map(|a| (a - mx).powi(2)).sum();
+    let sxy: f64 = (0..n).map(|i| (x[i] - mx) * (y[i] - my)).sum();
+    let syy: f64 = y[..n].iter().map(|a| (a - my).powi(2)).sum();
+    if sxx == 0.0 {
+        return None;
+    }
+    let slope = sxy / sxx;
+    let r2 = if syy > 0.0 {
+        sxy * sxy / (sxx * syy)
+    } else {
+        1.0
+    };
+    Some(LineFit {
+        intercept: my - slope * mx,
+        slope,
+        r2,
+    })
+}
+
+fn check_run(duration: f64, dt: f64) -> Result<(), VehicleError> {
+    if !(duration > 0.0 && duration.is_finite() && duration <= 1e5) {
+        return Err(VehicleError::Field {
+            field: "duration_s",
+            value: duration,
+            allowed: "0 < duration <= 100000 s",
+        });
+    }
+    if !(dt > 0.0 && dt <= 0.5 && dt < duration) {
+        return Err(VehicleError::Field {
+            field: "dt_s",
+            value: dt,
+            allowed: "0 < dt <= 0.5 s and shorter than the run",
+        });
+    }
+    Ok(())
+}
+
+fn check_speed(speed: f64) -> Result<(), VehicleError> {
+    if !(speed > 0.0 && speed <= 3.0) {
+        return Err(VehicleError::Field {
+            field: "speed_m_s",
+            value: speed,
+            allowed: "0 < speed <= 3 m/s",
+        });
+    }
+    Ok(())
+}
+
+/// A steady turn at fixed bow attitude, speed held by the propeller.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TurnSpec {
+    /// Bow beta, rad (< 0: bow to starboard, turning to starboard).
+    pub beta: f64,
+    /// Bow alpha, rad.
+    pub alpha: f64,
+    /// Speed held, m/s.
+    pub speed: f64,
+    /// Run length, s (the last half is the steady turn).
+    pub duration: f64,
+    /// Step, s.
+    pub dt: f64,
+    /// Log interval, s.
+    pub log_every: f64,
+}
+
+impl Default for TurnSpec {
+    fn default() -> Self {
+        TurnSpec {
+            beta: -30f64.to_radians(),
+            alpha: 0.0,
+            speed: 0.5,
+            duration: 300.0,
+            dt: 0.02,
+            log_every: 0.5,
+        }
+    }
+}
+
+/// A steady turn's metrics.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TurnResult {
+    /// Bow beta, deg.
+    pub beta_deg: f64,
+    /// Speed held (target), m/s.
+    pub speed_target_m_s: f64,
+    /// Turning radius (circle fitted to the plan-view track of the last
+    /// half), m.
+    pub turning_radius_m: f64,
+    /// The same in body lengths.
+    pub turning_radius_body_lengths: f64,
+    /// Radius from horizontal speed over yaw rate, m (a check on the fit).
+    pub kinematic_radius_m: f64,
+    /// Mean yaw rate, deg/s.
+    pub yaw_rate_deg_s: f64,
+    /// Mean speed, m/s.
+    pub speed_m_s: f64,
+    /// Mean roll, deg.
+    pub roll_deg: f64,
+    /// Mean sideslip at B, deg.
+    pub sideslip_deg: f64,
+    /// Depth change over the run, m (> 0: deeper).
+    pub depth_change_m: f64,
+    /// Mean thrust, N.
+    pub thrust_n: f64,
+    /// The log.
+    #[serde(skip)]
+    pub samples: Vec<Sample>,
+}
+
+fn mean(v: impl Iterator<Item = f64>) -> f64 {
+    let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    if n == 0 { f64::NAN } else { s / n as f64 }
+}
+
+/// Runs a steady turn.
+pub fn turn(
+    v: &Vehicle,
+    env: Option<&BowEnvelope>,
+    spec: &TurnSpec,
+) -> Result<TurnResult, VehicleError> {
+    check_run(spec.duration, spec.dt)?;
+    check_speed(spec.speed)?;
+    let bow = BowCommand::new(spec.alpha, spec.beta, 0.0);
+    if let Some(e) = env {
+        e.check(bow)?;
+    }
+    let ap = Autopilot::default();
+    let x0 = state(
+        [0.0, 0.0, 10.0],
+        [0.0; 3],
+        [spec.speed, 0.0, 0.0, 0.0, 0.0, 0.0],
+    );
+    let mut hold = SpeedHold::new(v, spec.speed);
+    let act = Actuators {
+        thrust: hold.feed,
+        ..Actuators::default()
+    };
+    let mut sim = Sim::new(v, env, x0, act, spec.dt)?;
+    let dt = spec.dt;
+    let log = sim.run(spec.duration, spec.log_every.max(dt), |_, x, _| Actuators {
+        bow,
+        buoyancy: 0.0,
+        movable: 0.0,
+        thrust: hold.thrust(&ap, v, x[7], dt),
+    })?;
+    let half: Vec<&Sample> = log
+        .iter()
+        .filter(|s| s.t_s >= 0.5 * spec.duration)
+        .collect();
+    let pts: Vec<(f64, f64)> = half.iter().map(|s| (s.north_m, s.east_m)).collect();
+    let radius = fit_circle(&pts).map_or(f64::INFINITY, |(_, r)| r);
+    let r_mean = mean(half.iter().map(|s| s.r_deg_s));
+    // Horizontal speed from the track.
+    let vh = mean(half.windows(2).map(|w| {
+        let (a, b) = (w[0], w[1]);
+        ((b.north_m - a.north_m).hypot(b.east_m - a.east_m)) / (b.t_s - a.t_s)
+    }));
+    let yaw_rate_world = mean(half.windows(2).map(|w| {
+        let mut d = w[1].yaw_deg - w[0].yaw_deg;
+        if d > 180.0 {
+            d -= 360.0;
+        }
+        if d < -180.0 {
+            d += 360.0;
+        }
+        d / (w[1].t_s - w[0].t_s)
+    }));
+    Ok(TurnResult {
+        beta_deg: spec.beta.to_degrees(),
+        speed_target_m_s: spec.speed,
+        turning_radius_m: radius,
+        turning_radius_body_lengths: radius / v.hull.length,
+        kinematic_radius_m: vh / yaw_rate_world.to_radians().abs(),
+        yaw_rate_deg_s: r_mean,
+        speed_m_s: mean(half.iter().map(|s| s.speed_m_s)),
+        roll_deg: mean(half.iter().map(|s| s.roll_deg)),
+        sideslip_deg: mean(half.iter().map(|s| (s.v_m_s / s.speed_m_s).asin().to_degrees())),
+        depth_change_m: log.last().map_or(0.0, |s| s.depth_m) - 10.0,
+        thrust_n: mean(half.iter().map(|s| s.thrust_n)),
+        samples: log,
+    })
+}
+
+/// A sawtooth glide (propeller off).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GlideSpec {
+    /// Bow alpha on the dives (the climbs use -alpha), rad; 0: no bow.
+    pub bow_alpha: f64,
+    /// Turn-around depths, m.
+    pub top_m: f64,
+    /// Bottom turn-around depth, m.
+    pub bottom_m: f64,
+    /// Buoyancy engine stroke used, fraction of its range (0, 1].
+    pub buoyancy_fraction: f64,
+    /// Movable mass travel used, fraction of its range [0, 1].
+    pub movable_fraction: f64,
+    /// Dive-climb cycles.
+    pub cycles: usize,
+    /// Step, s.
+    pub dt: f64,
+    /// Log interval, s.
+    pub log_every: f64,
+}
+
+impl Default for GlideSpec {
+    fn default() -> Self {
+        GlideSpec {
+            bow_alpha: 0.0,
+            top_m: 5.0,
+            bottom_m: 45.0,
+            buoyancy_fraction: 1.0,
+            movable_fraction: 1.0,
+            cycles: 2,
+            dt: 0.02,
+            log_every: 0.5,
+        }
+    }
+}
+
+/// One leg of a sawtooth.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Leg {
+    /// Diving (true) or climbing.
+    pub diving: bool,
+    /// Mean pitch over the leg's second half, deg.
+    pub pitch_deg: f64,
+    /// Mean speed over the second half, m/s.
+    pub speed_m_s: f64,
+    /// Mean vertical speed over the second half, m/s (> 0 down).
+    pub vertical_speed_m_s: f64,
+    /// Leg duration, s.
+    pub duration_s: f64,
+}
+
+/// A sawtooth's metrics, with the steady glide the same settings predict.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GlideResult {
+    /// Bow alpha on the dives, deg.
+    pub bow_alpha_deg: f64,
+    /// The legs.
+    pub legs: Vec<Leg>,
+    /// Steepest steady pitch (largest |mean pitch| of a leg), deg.
+    pub steepest_pitch_deg: f64,
+    /// The steady dive predicted by the equilibrium.
+    pub predicted_dive: Option<SteadyGlide>,
+    /// The steady climb predicted by the equilibrium.
+    pub predicted_climb: Option<SteadyGlide>,
+    /// The log.
+    #[serde(skip)]
+    pub samples: Vec<Sample>,
+}
+
+fn glide_settings(v: &Vehicle, spec: &GlideSpec, diving: bool) -> Actuators {
+    let p = &v.params;
+    let sg = if diving { 1.0 } else { -1.0 };
+    Actuators {
+        bow: BowCommand::new(sg * spec.bow_alpha, 0.0, 0.0),
+        buoyancy: -sg * spec.buoyancy_fraction * p.buoyancy_max,
+        movable: sg * spec.movable_fraction * p.movable_travel,
+        thrust: 0.0,
+    }
+}
+
+/// Runs a sawtooth glide.
+pub fn glide(
+    v: &Vehicle,
+    env: Option<&BowEnvelope>,
+    spec: &GlideSpec,
+) -> Result<GlideResult, VehicleError> {
+    if !(spec.buoyancy_fraction > 0.0 && spec.buoyancy_fraction <= 1.0) {
+        return Err(VehicleError::Field {
+            field: "buoyancy_fraction",
+            value: spec.buoyancy_fraction,
+            allowed: "(0, 1]",
+        });
+    }
+    if !(spec.movable_fraction >= 0.0 && spec.movable_fraction <= 1.0) {
+        return Err(VehicleError::Field {
+            field: "movable_fraction",
+            value: spec.movable_fraction,
+            allowed: "[0, 1]",
+        });
+    }
+    if !(spec.top_m >= 0.0 && spec.bottom_m > spec.top_m + 1.0 && spec.bottom_m < 1e4) {
+        return Err(VehicleError::Field {
+            field: "bottom_m",
+            value: spec.bottom_m,
+            allowed: "at least 1 m below the top depth (>= 0 m)",
+        });
+    }
+    if !(1..=50).contains(&spec.cycles) {
+        return Err(VehicleError::Field {
+            field: "cycles",
+            value: spec.cycles as f64,
+            allowed: "1 to 50",
+        });
+    }
+    check_run(1e3, spec.dt)?;
+    let (dive, climb) = (
+        glide_settings(v, spec, true),
+        glide_settings(v, spec, false),
+    );
+    if let Some(e) = env {
+        e.check(dive.bow)?;
+        e.check(climb.bow)?;
+    }
+    let x0 = state([0.0, 0.0, spec.top_m], [0.0; 3], [0.05, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let mut sim = Sim::new(v, env, x0, Actuators::default(), spec.dt)?;
+    let mut diving = true;
+    let mut legs_done = 0usize;
+    let mut log = Vec::new();
+    let mut legs = Vec::new();
+    let mut leg_log: Vec<Sample> = Vec::new();
+    let every = ((spec.log_every.max(spec.dt) / spec.dt).round() as usize).max(1);
+    let mut k = 0usize;
+    let max_t = 2.0 * spec.cycles as f64 * 20.0 * (spec.bottom_m - spec.top_m) + 600.0;
+    log.push(sim.sample());
+    while legs_done < 2 * spec.cycles {
+        let cmd = if diving { dive } else { climb };
+        sim.actuate(&cmd);
+        sim.step()?;
+        k += 1;
+        if k % every == 0 {
+            let s = sim.sample();
+            log.push(s);
+            leg_log.push(s);
+        }
+        let d = sim.x[2];
+        let turn_now = (diving && d >= spec.bottom_m) || (!diving && d <= spec.top_m);
+        if turn_now || sim.t > max_t {
+            let second: Vec<&Sample> = leg_log.iter().skip(leg_log.len() / 2).collect();
+            legs.push(Leg {
+                diving,
+                pitch_deg: mean(second.iter().map(|s| s.pitch_deg)),
+                speed_m_s: mean(second.iter().map(|s| s.speed_m_s)),
+                vertical_speed_m_s: second
+                    .first()
+                    .zip(second.last())
+                    .map_or(f64::NAN, |(a, b)| {
+                        (b.depth_m - a.depth_m) / (b.t_s - a.t_s).max(1e-9)
+                    }),
+                duration_s: leg_log.last().map_or(0.0, |s| s.t_s)
+                    - leg_log.first().map_or(0.0, |s| s.t_s),
+            });
+            leg_log.clear();
+            legs_done += 1;
+            diving = !diving;
+            if sim.t > max_t {
+                break;
+            }
+        }
+    }
+    let steepest = legs
+        .iter()
+        .map(|l| l.pitch_deg.abs())
+        .fold(0.0f64, f64::max);
+    Ok(GlideResult {
+        bow_alpha_deg: spec.bow_alpha.to_degrees(),
+        legs,
+        steepest_pitch_deg: steepest,
+        predicted_dive: steady_glide(v, &dive).ok(),
+        predicted_climb: steady_glide(v, &climb).ok(),
+        samples: log,
+    })
+}
+
+/// A spiral: the bow at (alpha, beta), the vehicle heavy, propeller off.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpiralSpec {
+    /// Bow alpha, rad.
+    pub alpha: f64,
+    /// Bow beta, rad.
+    pub beta: f64,
+    /// Buoyancy engine stroke used (heavy), fraction of its range.
+    pub buoyancy_fraction: f64,
+    /// Movable mass forward, fraction of its travel.
+    pub movable_fraction: f64,
+    /// Propeller thrust, N.
+    pub thrust: f64,
+    /// Run length, s.
+    pub duration: f64,
+    /// Step, s.
+    pub dt: f64,
+    /// Log interval, s.
+    pub log_every: f64,
+}
+
+impl Default for SpiralSpec {
+    fn default() -> Self {
+        SpiralSpec {
+            alpha: 20f64.to_radians(),
+            beta: -20f64.to_radians(),
+            buoyancy_fraction: 1.0,
+            movable_fraction: 0.5,
+            thrust: 0.0,
+            duration: 400.0,
+            dt: 0.02,
+            log_every: 0.5,
+        }
+    }
+}
+
+/// A spiral's metrics (over its second half).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SpiralResult {
+    /// Bow alpha, deg.
+    pub alpha_deg: f64,
+    /// Bow beta, deg.
+    pub beta_deg: f64,
+    /// Plan-view radius, m.
+    pub radius_m: f64,
+    /// Descent rate, m/s.
+    pub descent_rate_m_s: f64,
+    /// Mean pitch, deg.
+    pub pitch_deg: f64,
+    /// Mean roll, deg.
+    pub roll_deg: f64,
+    /// Mean speed, m/s.
+    pub speed_m_s: f64,
+    /// Mean yaw rate, deg/s.
+    pub yaw_rate_deg_s: f64,
+    /// The log.
+    #[serde(skip)]
+    pub samples: Vec<Sample>,
+}
+
+/// Runs a spiral.
+pub fn spiral(
+    v: &Vehicle,
+    env: Option<&BowEnvelope>,
+    spec: &SpiralSpec,
+) -> Result<SpiralResult, VehicleError> {
+    check_run(spec.duration, spec.dt)?;
+    let p = &v.params;
+    let cmd = Actuators {
+        bow: BowCommand::new(spec.alpha, spec.beta, 0.0),
+        buoyancy: -spec.buoyancy_fraction.clamp(0.0, 1.0) * p.buoyancy_max,
+        movable: spec.movable_fraction.clamp(-1.0, 1.0) * p.movable_travel,
+        thrust: spec.thrust,
+    };
+    if let Some(e) = env {
+        e.check(cmd.bow)?;
+    }
+    let x0 = state([0.0, 0.0, 5.0], [0.0; 3], [0.2, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let mut sim = Sim::new(v, env, x0, Actuators::default(), spec.dt)?;
+    let log = sim.run(spec.duration, spec.log_every.max(spec.dt), |_, _, _| cmd)?;
+    let half: Vec<&Sample> = log
+        .iter()
+        .filter(|s| s.t_s >= 0.5 * spec.duration)
+        .collect();
+    let pts: Vec<(f64, f64)> = half.iter().map(|s| (s.north_m, s.east_m)).collect();
+    let descent = half.first().zip(half.last()).map_or(f64::NAN, |(a, b)| {
+        (b.depth_m - a.depth_m) / (b.t_s - a.t_s).max(1e-9)
+    });
+    Ok(SpiralResult {
+        alpha_deg: spec.alpha.to_degrees(),
+        beta_deg: spec.beta.to_degrees(),
+        radius_m: fit_circle(&pts).map_or(f64::INFINITY, |(_, r)| r),
+        descent_rate_m_s: descent,
+        pitch_deg: mean(half.iter().map(|s| s.pitch_deg)),
+        roll_deg: mean(half.iter().map(|s| s.roll_deg)),
+        speed_m_s: mean(half.iter().map(|s| s.speed_m_s)),
+        yaw_rate_deg_s: mean(half.iter().map(|s| s.r_deg_s)),
+        samples: log,
+    })
+}
+
+/// A reproducible standard normal sequence (xorshift64* and Box-Muller):
+/// sensor noise needs no statistics crate.
+#[derive(Clone, Copy, Debug)]
+struct Gauss {
+    state: u64,
+    spare: Option<f64>,
+}
+
+impl Gauss {
+    fn new(seed: u64) -> Self {
+        Gauss {
+            state: seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1,
+            spare: None,
+        }
+    }
+
+    fn uniform(&mut self) -> f64 {
+        self.state ^= self.state >> 12;
+        self.state ^= self.state << 25;
+        self.state ^= self.state >> 27;
+        let r = self.state.wrapping_mul(0x2545_F491_4F6C_DD1D);
+        ((r >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+
+    fn next(&mut self) -> f64 {
+        if let Some(s) = self.spare.take() {
+            return s;
+        }
+        let (u1, u2) = (self.uniform(), self.uniform());
+        let r = (-2.0 * u1.ln()).sqrt();
+        let t = 2.0 * std::f64::consts::PI * u2;
+        self.spare = Some(r * t.sin());
+        r * t.cos()
+    }
+}
+
+/// Depth hold: the bow's alpha and the propeller hold a depth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthHoldSpec {
+    /// The depth to hold, m.
+    pub depth_m: f64,
+    /// Speed held, m/s.
+    pub speed: f64,
+    /// Mistrim: the vehicle heavier than neutral by this much, kg.
+    pub trim_error_kg: f64,
+    /// Depth sensor's white noise (standard deviation), m.
+    pub depth_noise_m: f64,
+    /// Seed of the sensor noise.
+    pub seed: u64,
+    /// Run length, s.
+    pub duration: f64,
+    /// Step, s.
+    pub dt: f64,
+    /// Log interval, s.
+    pub log_every: f64,
+    /// The gains.
+    pub autopilot: Autopilot,
+}
+
+impl Default for DepthHoldSpec {
+    /// 1200 s at 10 m and 0.5 m/s, starting from rest, 50 g heavy, with a
+    /// pressure sensor of 1 cm noise (0.1 % of a 10 m full scale).
+    fn default() -> Self {
+        DepthHoldSpec {
+            depth_m: 10.0,
+            speed: 0.5,
+            trim_error_kg: 0.05,
+            depth_noise_m: 0.01,
+            seed: 1,
+            duration: 1200.0,
+            dt: 0.02,
+            log_every: 1.0,
+            autopilot: Autopilot::default(),
+        }
+    }
+}
+
+/// Depth hold's metrics.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DepthHoldResult {
+    /// Largest |depth - reference| over the whole run, m.
+    pub max_depth_error_m: f64,
+    /// The same after the first 60 s (the start from rest), m.
+    pub max_depth_error_after_60s_m: f64,
+    /// RMS depth error, m.
+    pub rms_depth_error_m: f64,
+    /// Largest |pitch|, deg.
+    pub max_pitch_deg: f64,
+    /// Largest |bow alpha|, deg.
+    pub max_bow_alpha_deg: f64,
+    /// Mean speed after 60 s, m/s.
+    pub speed_m_s: f64,
+    /// Mean thrust after 60 s, N.
+    pub thrust_n: f64,
+    /// The log.
+    #[serde(skip)]
+    pub samples: Vec<Sample>,
+}
+
+/// Runs depth hold.
+pub fn depth_hold(
+    v: &Vehicle,
+    env: Option<&BowEnvelope>,
+    spec: &DepthHoldSpec,
+) -> Result<DepthHoldResult, VehicleError> {
+    check_run(spec.duration, spec.dt)?;
+    check_speed(spec.speed)?;
+    if !(spec.trim_error_kg.abs() <= 0.5 * v.rho * v.params.buoyancy_max.max(1e-3)) {
+        return Err(VehicleError::Field {
+            field: "trim_error_kg",
+            value: spec.trim_error_kg,
+            allowed: "|mistrim| within half the buoyancy engine's range (or 0.5 kg)",
+        });
+    }
+    let ap = spec.autopilot;
+    let dt = spec.dt;
+    let x0 = state([0.0, 0.0, spec.depth_m], [0.0; 3], [0.0; 6]);
+    let mut hold = SpeedHold::new(v, spec.speed);
+    let trim = -spec.trim_error_kg / v.rho;
+    let act = Actuators {
+        buoyancy: trim,
+        ..Actuators::default()
+    };
+    // The mistrim is part of the vehicle (not a command the engine follows
+    // at its pumping rate): start with it in place.
+    let mut sim = Sim::new(v, env, x0, act, dt)?;
+    if !(spec.depth_noise_m >= 0.0 && spec.depth_noise_m <= 1.0) {
+        return Err(VehicleError::Field {
+            field: "depth_noise_m",
+            value: spec.depth_noise_m,
+            allowed: "0 to 1 m",
+        });
+    }
+    let mut integral = 0.0;
+    let mut noise = Gauss::new(spec.seed);
+    let run = sim.run(
+        spec.duration,
+        spec.log_every.max(dt),
+        |_, x: &StateVec, a: &Actuators| {
+            let e = euler(x);
+            let depth_err = x[2] + spec.depth_noise_m * noise.next() - spec.depth_m;
+            // Depth rate: the third row of R times the body velocity.
+            let d_rate = -e[1].sin() * x[7]
+                + e[1].cos() * e[0].sin() * x[8]
+                + e[1].cos() * e[0].cos() * x[9];
+            let raw = ap.depth_kp * depth_err + ap.depth_ki * integral + ap.depth_kd * d_rate;
+            let pitch_cmd = raw.clamp(-ap.max_pitch, ap.max_pitch);
+            if raw.abs() < ap.max_pitch || raw * depth_err < 0.0 {
+                integral += depth_err * dt;
+            }
+            let alpha = (ap.pitch_kp * (e[1] - pitch_cmd) + ap.pitch_kd * x[11])
+                .clamp(-ap.max_bow_alpha, ap.max_bow_alpha);
+            Actuators {
+                bow: BowCommand::new(alpha, 0.0, 0.0),
+                buoyancy: a.buoyancy,
+                movable: 0.0,
+                thrust: hold.thrust(&ap, v, x[7], dt),
+            }
+        },
+    )?;
+    let err = |s: &Sample| (s.depth_m - spec.depth_m).abs();
+    let after: Vec<&Sample> = run.iter().filter(|s| s.t_s >= 60.0).collect();
+    let n = run.len().max(1) as f64;
+    Ok(DepthHoldResult {
+        max_depth_error_m: run.iter().map(err).fold(0.0, f64::max),
+        max_depth_error_after_60s_m: after.iter().map(|s| err(s)).fold(0.0, f64::max),
+        rms_depth_error_m: (run.iter().map(|s| err(s).powi(2)).sum::<f64>() / n).sqrt(),
+        max_pitch_deg: run.iter().map(|s| s.pitch_deg.abs()).fold(0.0, f64::max),
+        max_bow_alpha_deg: run
+            .iter()
+            .map(|s| s.bow_alpha_deg.abs())
+            .fold(0.0, f64::max),
+        speed_m_s: mean(after.iter().map(|s| s.speed_m_s)),
+        thrust_n: mean(after.iter().map(|s| s.thrust_n)),
+        samples: run,
+    })
+}
+
+/// One point of the steady-glide curve against the bow's alpha.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct GlidePoint {
+    /// Bow alpha, deg (pitching the dive down).
+    pub bow_alpha_deg: f64,
+    /// The steady dive.
+    pub dive: SteadyGlide,
+}
+
+/// The steady dive (buoyancy engine and movable mass at their dive limits)
+/// as the bow's alpha grows from 0 by `step` up to `max_alpha` (rad),
+/// followed by continuation; stops where no wings-level glide with pitch
+/// under 88.8 deg exists (the vehicle goes vertical). Each alpha is checked
+/// against the mechanism's reach.
+pub fn glide_curve(
+    v: &Vehicle,
+    env: Option<&BowEnvelope>,
+    max_alpha: f64,
+    step: f64,
+) -> Result<Vec<GlidePoint>, VehicleError> {
+    if !(step > 0.0 && max_alpha >= 0.0 && max_alpha / step <= 1000.0) {
+        return Err(VehicleError::Field {
+            field: "alpha_step_deg",
+            value: step.to_degrees(),
+            allowed: "> 0, at most 1000 steps",
+        });
+    }
+    let spec = GlideSpec::default();
+    let mut out: Vec<GlidePoint> = Vec::new();
+    let n = (max_alpha / step).floor() as usize;
+    for k in 0..=n {
+        let alpha = k as f64 * step;
+        let mut act = glide_settings(
+            v,
+            &GlideSpec {
+                bow_alpha: alpha,
+                ..spec
+            },
+            true,
+        );
+        act.thrust = 0.0;
+        if let Some(e) = env {
+            e.check(act.bow)?;
+        }
+        let g = match out.last() {
+            Some(p) => crate::steady::steady_glide_near(v, &act, &p.dive),
+            None => steady_glide(v, &act),
+        };
+        match g {
+            Ok(d) => out.push(GlidePoint {
+                bow_alpha_deg: alpha.to_degrees(),
+                dive: d,
+            }),
+            Err(_) => break,
+        }
+    }
+    Ok(out)
+}

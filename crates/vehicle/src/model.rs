@@ -1,0 +1,359 @@
+//! The 6-DOF equations of motion of the hybrid glider with its movable bow
+//! (what the paper's Sect. 5 leaves to future work).
+//!
+//! SNAME notation, NED world frame, body axes forward-right-down with the
+//! origin at the centre of buoyancy B on the hull's axis; attitude as a unit
+//! quaternion (w, x, y, z), body to NED. With nu = (u, v, w, p, q, r) and the
+//! total mass matrix M = M_RB(r_g) + M_A (Fossen 2011, Eqs 3.44 and 6.46):
+//!
+//!   M nu' + C(nu) nu = tau_hydro + g(q) + tau_thrust,
+//!   C(nu) nu = [omega x P_v ; omega x P_w + v x P_v],  (P_v, P_w) = M nu
+//!
+//! (Kirchhoff's form of the Coriolis terms, valid for any symmetric M:
+//! Fossen's Theorem 3.2; it makes nu^T C nu = 0, so only the loads change
+//! the kinetic energy of body plus fluid). The added-mass part of C carries
+//! the potential (Munk) loads, so the hydrodynamic model contributes only
+//! its quasi-steady loads (`SlenderBodyModel::quasi_steady`).
+//!
+//! * Gravity and buoyancy: the weight m g acts at the centre of gravity r_g,
+//!   the buoyancy rho g (V + dV) at B (the buoyancy engine's bladder is
+//!   taken at B): force (m - rho (V + dV)) g_b, moment r_g x m g_b, with
+//!   g_b = R^T (0, 0, g).
+//! * r_g = (0, 0, BG) + (m_p x_p e_x + m_b (R_bow c - c + s e_x)) / m: the
+//!   fixed ballast, the movable mass at x_p and the bow's small shift of
+//!   mass (c: the bow's centre of mass from U; R_bow: the mechanism's
+//!   rotation mapped to body axes, hugmb-hydro's `bow_rotation_body`).
+//!   The inertia about the centre of gravity is that of the nominal
+//!   distribution (a uniform solid of the hull's shape); moving masses
+//!   change r_g and so M_RB through the parallel-axis terms.
+//! * The propeller pushes along body x on the axis (no moment).
+//! * The actuators (bow, buoyancy engine, movable mass, propeller) are held
+//!   over a time step (zero-order hold); their own motion is rate limited
+//!   in [`crate::sim`]. The relative motion of the moving masses adds no
+//!   inertial force (their speeds are mm/s; Leonard and Graver's model
+//!   keeps those terms for a fast-moving mass).
+
+use crate::envelope::BowCommand;
+use crate::params::{VehicleError, VehicleParams};
+use hugmb_hydro::{BowPose, Flow, HullParams, SlenderBodyModel, volume};
+use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
+
+/// The state vector: NED position (3), quaternion w x y z (4), nu (6).
+pub type StateVec = SVector<f64, 13>;
+
+/// The actuators' present settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Actuators {
+    /// The bow's pose.
+    pub bow: BowCommand,
+    /// The buoyancy engine's volume change from neutral, m^3 (> 0: lighter).
+    pub buoyancy: f64,
+    /// The movable mass's position from trim, m (> 0: forward).
+    pub movable: f64,
+    /// Propeller thrust, N.
+    pub thrust: f64,
+}
+
+impl Default for Actuators {
+    fn default() -> Self {
+        Actuators {
+            bow: BowCommand::HOME,
+            buoyancy: 0.0,
+            movable: 0.0,
+            thrust: 0.0,
+        }
+    }
+}
+
+/// What is held over a time step: the bow's pose, the mass matrix and its
+/// inverse, the net weight and the thrust.
+#[derive(Clone, Copy, Debug)]
+pub struct Frozen {
+    bow: BowPose,
+    r_g: Vector3<f64>,
+    mass_matrix: Matrix6<f64>,
+    inverse: Matrix6<f64>,
+    net_weight: f64,
+    thrust: f64,
+}
+
+impl Frozen {
+    /// The centre of gravity from B, body axes, m.
+    pub fn r_g(&self) -> Vector3<f64> {
+        self.r_g
+    }
+
+    /// The total mass matrix M_RB + M_A.
+    pub fn mass_matrix(&self) -> Matrix6<f64> {
+        self.mass_matrix
+    }
+}
+
+/// The vehicle: hull, hydrodynamics and mass properties.
+#[derive(Clone, Debug)]
+pub struct Vehicle {
+    /// Masses, actuators, propulsion.
+    pub params: VehicleParams,
+    /// The hull.
+    pub hull: HullParams,
+    /// Water density, kg/m^3.
+    pub rho: f64,
+    /// Hydrodynamics about B.
+    pub hydro: SlenderBodyModel,
+    /// Displaced volume at neutral, m^3.
+    pub volume: f64,
+    /// Mass, kg (neutrally buoyant with the engine at 0).
+    pub mass: f64,
+    /// B's station: body x from the nose tip (negative), m.
+    pub x_b: f64,
+    inertia: Matrix3<f64>,
+    added: Matrix6<f64>,
+}
+
+fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -a[2], a[1], a[2], 0.0, -a[0], -a[1], a[0], 0.0)
+}
+
+fn trap<F: Fn(f64) -> f64>(f: F, a: f64, b: f64, n: usize) -> f64 {
+    let h = (b - a) / n as f64;
+    let mut s = 0.5 * (f(a) + f(b));
+    for k in 1..n {
+        s += f(a + h * k as f64);
+    }
+    s * h
+}
+
+impl Vehicle {
+    /// Builds the vehicle from a hull (validated here), water density and
+    /// parameters (validated here).
+    ///
+    /// ```
+    /// use hugmb_vehicle::{Vehicle, VehicleParams};
+    /// let v = Vehicle::new(hugmb_hydro::HullParams::default(), 1025.0, VehicleParams::default()).unwrap();
+    /// assert!((v.mass - 1025.0 * v.volume).abs() < 1e-9);
+    /// ```
+    pub fn new(hull: HullParams, rho: f64, params: VehicleParams) -> Result<Self, VehicleError> {
+        let hull = hull.validated()?;
+        let params = params.validated()?;
+        if !(rho > 0.0 && rho.is_finite()) {
+            return Err(VehicleError::Field {
+                field: "water_density_kg_m3",
+                value: rho,
+                allowed: "a finite number > 0",
+            });
+        }
+        let vol = volume(&hull);
+        let mass = rho * vol;
+        if params.movable_mass + params.bow_mass >= mass {
+            return Err(VehicleError::Field {
+                field: "movable_mass_kg",
+                value: params.movable_mass,
+                allowed: "the movable and bow masses together less than the vehicle's mass",
+            });
+        }
+        let l = hull.length;
+        let n = 2000;
+        let area = |xi: f64| std::f64::consts::PI * hull.radius(xi).powi(2);
+        let body = trap(area, 0.0, l, n);
+        let xi_b = trap(|xi| area(xi) * xi, 0.0, l, n) / body;
+        let x_b = -xi_b;
+        // Inertia of a uniform solid of the hull's shape, scaled to the mass.
+        let dens = mass / body;
+        let ixx = dens * trap(|xi| 0.5 * area(xi) * hull.radius(xi).powi(2), 0.0, l, n);
+        let iyy = dens
+            * trap(
+                |xi| area(xi) * (0.25 * hull.radius(xi).powi(2) + (xi - xi_b).powi(2)),
+                0.0,
+                l,
+                n,
+            );
+        let inertia = Matrix3::from_diagonal(&Vector3::new(ixx, iyy, iyy));
+        let hydro = SlenderBodyModel::new(hull, rho, x_b);
+        let added = hugmb_hydro::added_mass(&hull, rho, x_b)?;
+        let v = Vehicle {
+            params,
+            hull,
+            rho,
+            hydro,
+            volume: vol,
+            mass,
+            x_b,
+            inertia,
+            added,
+        };
+        v.frozen(&Actuators::default())?;
+        Ok(v)
+    }
+
+    /// U, the bow's joint, from B (body axes), m.
+    pub fn u_point(&self) -> Vector3<f64> {
+        Vector3::new(-self.hull.bow_length() - self.x_b, 0.0, 0.0)
+    }
+
+    /// The inertia tensor about the centre of gravity, kg m^2.
+    pub fn inertia_cg(&self) -> Matrix3<f64> {
+        self.inertia
+    }
+
+    /// The added-mass matrix about B.
+    pub fn added_mass(&self) -> Matrix6<f64> {
+        self.added
+    }
+
+    /// The centre of gravity from B for the actuators' settings.
+    pub fn centre_of_gravity(&self, a: &Actuators, bow: &BowPose) -> Vector3<f64> {
+        let p = &self.params;
+        let rot = bow.rotation();
+        let c = p.bow_com;
+        let shift = Vector3::new(c * rot[0][0] - c + a.bow.s, c * rot[1][0], c * rot[2][0]);
+        Vector3::new(0.0, 0.0, p.ballast_bg)
+            + (Vector3::new(p.movable_mass * a.movable, 0.0, 0.0) + p.bow_mass * shift) / self.mass
+    }
+
+    /// The rigid-body mass matrix about B with the centre of gravity at r_g.
+    pub fn rigid_body_mass(&self, r_g: &Vector3<f64>) -> Matrix6<f64> {
+        let m = self.mass;
+        let s = skew(r_g);
+        let io = self.inertia - m * s * s;
+        let mut out = Matrix6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * m));
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-m * s));
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&(m * s));
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&io);
+        out
+    }
+
+    /// What is held over a step for the actuators' settings.
+    pub fn frozen(&self, a: &Actuators) -> Result<Frozen, VehicleError> {
+        let bow = BowPose::new(a.bow.attitude, a.bow.s);
+        let r_g = self.centre_of_gravity(a, &bow);
+        let mm = self.rigid_body_mass(&r_g) + self.added;
+        let chol = mm.cholesky().ok_or(VehicleError::MassMatrix)?;
+        Ok(Frozen {
+            bow,
+            r_g,
+            mass_matrix: mm,
+            inverse: chol.inverse(),
+            net_weight: self.mass - self.rho * (self.volume + a.buoyancy),
+            thrust: a.thrust,
+        })
+    }
+
+    /// The generalised forces (X, Y, Z, K, M, N) on the body at state `x`
+    /// (hydrodynamic quasi-steady loads, gravity and buoyancy, thrust), and
+    /// the Coriolis terms C(nu) nu.
+    pub fn forces(&self, fr: &Frozen, x: &StateVec) -> (Vector6<f64>, Vector6<f64>) {
+        let nu = Vector6::new(x[7], x[8], x[9], x[10], x[11], x[12]);
+        let flow = Flow {
+            velocity: [x[7], x[8], x[9]],
+            rates: [x[10], x[11], x[12]],
+        };
+        let h = self.hydro.quasi_steady(&flow, &fr.bow);
+        let (qw, qx, qy, qz) = (x[3], x[4], x[5], x[6]);
+        let n2 = qw * qw + qx * qx + qy * qy + qz * qz;
+        // Third row of R (body -> NED), for a unit quaternion.
+        let g = self.params.gravity / n2;
+        let gb = Vector3::new(
+            2.0 * (qx * qz - qw * qy) * g,
+            2.0 * (qy * qz + qw * qx) * g,
+            (qw * qw - qx * qx - qy * qy + qz * qz) * g,
+        );
+        let fg = fr.net_weight * gb;
+        let mg = fr.r_g.cross(&(self.mass * gb));
+        let tau = Vector6::new(
+            h.force[0] + fg[0] + fr.thrust,
+            h.force[1] + fg[1],
+            h.force[2] + fg[2],
+            h.moment[0] + mg[0],
+            h.moment[1] + mg[1],
+            h.moment[2] + mg[2],
+        );
+        let p = fr.mass_matrix * nu;
+        let (pv, pw) = (Vector3::new(p[0], p[1], p[2]), Vector3::new(p[3], p[4], p[5]));
+        let (v, w) = (Vector3::new(nu[0], nu[1], nu[2]), Vector3::new(nu[3], nu[4], nu[5]));
+        let a = w.cross(&pv);
+        let b = w.cross(&pw) + v.cross(&pv);
+        (tau, Vector6::new(a[0], a[1], a[2], b[0], b[1], b[2]))
+    }
+
+    /// The state's time derivative.
+    pub fn derivative(&self, fr: &Frozen, x: &StateVec) -> StateVec {
+        let (tau, c) = self.forces(fr, x);
+        let acc = fr.inverse * (tau - c);
+        let (qw, qx, qy, qz) = (x[3], x[4], x[5], x[6]);
+        let n2 = qw * qw + qx * qx + qy * qy + qz * qz;
+        let (u, v, w) = (x[7], x[8], x[9]);
+        let (p, q, r) = (x[10], x[11], x[12]);
+        // R (body -> NED) v, for the (possibly not quite unit) quaternion.
+        let rv = |a: f64, b: f64, c: f64| {
+            let s = 1.0 / n2;
+            [
+                s * ((qw * qw + qx * qx - qy * qy - qz * qz) * a
+                    + 2.0 * (qx * qy - qw * qz) * b
+                    + 2.0 * (qx * qz + qw * qy) * c),
+                s * (2.0 * (qx * qy + qw * qz) * a
+                    + (qw * qw - qx * qx + qy * qy - qz * qz) * b
+                    + 2.0 * (qy * qz - qw * qx) * c),
+                s * (2.0 * (qx * qz - qw * qy) * a
+                    + 2.0 * (qy * qz + qw * qx) * b
+                    + (qw * qw - qx * qx - qy * qy + qz * qz) * c),
+            ]
+        };
+        let pos = rv(u, v, w);
+        let mut d = StateVec::zeros();
+        d[0] = pos[0];
+        d[1] = pos[1];
+        d[2] = pos[2];
+        d[3] = 0.5 * (-qx * p - qy * q - qz * r);
+        d[4] = 0.5 * (qw * p + qy * r - qz * q);
+        d[5] = 0.5 * (qw * q + qz * p - qx * r);
+        d[6] = 0.5 * (qw * r + qx * q - qy * p);
+        for k in 0..6 {
+            d[7 + k] = acc[k];
+        }
+        d
+    }
+
+    /// Kinetic energy of body and fluid, (1/2) nu^T M nu, J.
+    pub fn kinetic_energy(&self, fr: &Frozen, x: &StateVec) -> f64 {
+        let nu = Vector6::new(x[7], x[8], x[9], x[10], x[11], x[12]);
+        0.5 * nu.dot(&(fr.mass_matrix * nu))
+    }
+}
+
+/// A state at NED position `pos` (m), Euler angles roll, pitch, yaw (rad,
+/// ZYX) and body velocity `nu`.
+pub fn state(pos: [f64; 3], euler: [f64; 3], nu: [f64; 6]) -> StateVec {
+    let (cr, sr) = ((0.5 * euler[0]).cos(), (0.5 * euler[0]).sin());
+    let (cp, sp) = ((0.5 * euler[1]).cos(), (0.5 * euler[1]).sin());
+    let (cy, sy) = ((0.5 * euler[2]).cos(), (0.5 * euler[2]).sin());
+    let q = [
+        cr * cp * cy + sr * sp * sy,
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+    ];
+    let mut x = StateVec::zeros();
+    x[0] = pos[0];
+    x[1] = pos[1];
+    x[2] = pos[2];
+    for k in 0..4 {
+        x[3 + k] = q[k];
+    }
+    for k in 0..6 {
+        x[7 + k] = nu[k];
+    }
+    x
+}
+
+/// Euler angles (roll, pitch, yaw; ZYX) of the state's quaternion, rad.
+pub fn euler(x: &StateVec) -> [f64; 3] {
+    let n = (x[3] * x[3] + x[4] * x[4] + x[5] * x[5] + x[6] * x[6]).sqrt();
+    let (w, a, b, c) = (x[3] / n, x[4] / n, x[5] / n, x[6] / n);
+    [
+        (2.0 * (w * a + b * c)).atan2(1.0 - 2.0 * (a * a + b * b)),
+        (2.0 * (w * b - c * a)).clamp(-1.0, 1.0).asin(),
+        (2.0 * (w * c + a * b)).atan2(1.0 - 2.0 * (b * b + c * c)),
+    ]
+}
