@@ -45,8 +45,169 @@ pub enum Command {
     Hull(HullArgs),
     /// Hydrodynamic loads and the bow's terms (Fig 5): sweep the default model or fit a CFD table.
     Hydro(HydroArgs),
+    /// The whole vehicle in 6-DOF with its bow: turn, glide, spiral, depth hold, sweeps.
+    Vehicle(VehicleArgs),
     /// The whole analysis: every figure, CSV and the paper-vs-ours table in report.html.
     Report(ReportArgs),
+}
+
+/// `vehicle` arguments.
+#[derive(Debug, Args)]
+pub struct VehicleArgs {
+    /// The manoeuvre.
+    #[command(subcommand)]
+    pub command: VehicleCommand,
+}
+
+/// The manoeuvres.
+#[derive(Debug, Subcommand)]
+pub enum VehicleCommand {
+    /// Steady turn at a fixed bow beta, speed held by the propeller (Fig 11).
+    Turn(TurnArgs),
+    /// Turning radius against beta, speed and bow-to-body ratio (Figs 11b, 12).
+    Sweep(SweepArgs),
+    /// Sawtooth glide with and without the bow's pitch; steady pitch against alpha (Sect. 5).
+    Glide(GlideArgs),
+    /// Spiral with the bow's alpha and beta together.
+    Spiral(SpiralArgs),
+    /// Depth hold with bow-pitch compensation and the propeller (Sect. 5).
+    DepthHold(DepthHoldArgs),
+}
+
+/// A simulated duration in seconds, in (0, 100000].
+pub fn sim_duration_s(s: &str) -> Result<f64, String> {
+    let v = finite(s, 0.0, 1e5, "seconds")?;
+    if v <= 0.0 {
+        return Err(format!(
+            "{v} is out of range (expected seconds in (0, 100000])"
+        ));
+    }
+    Ok(v)
+}
+
+/// A time step in seconds, in (0, 0.5].
+pub fn dt_s(s: &str) -> Result<f64, String> {
+    let v = finite(s, 0.0, 0.5, "seconds")?;
+    if v <= 0.0 {
+        return Err(format!(
+            "{v} is out of range (expected seconds in (0, 0.5])"
+        ));
+    }
+    Ok(v)
+}
+
+/// A depth in metres, in [0, 1000].
+pub fn depth_m(s: &str) -> Result<f64, String> {
+    finite(s, 0.0, 1000.0, "metres")
+}
+
+/// `vehicle turn` arguments.
+#[derive(Debug, Args)]
+pub struct TurnArgs {
+    /// Bow beta, degrees (< 0: bow to starboard; the paper: -10 to -30).
+    #[arg(long, default_value = "-30", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub beta: f64,
+    /// Bow alpha, degrees.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub alpha: f64,
+    /// Speed held by the propeller, m/s.
+    #[arg(long, default_value = "0.5", value_parser = speed_m_s)]
+    pub speed: f64,
+    /// Simulated time, s (the second half is measured).
+    #[arg(long, default_value = "300", value_parser = sim_duration_s)]
+    pub duration: f64,
+    /// Time step, s.
+    #[arg(long, default_value = "0.02", value_parser = dt_s)]
+    pub dt: f64,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the trajectory (CSV) and figures here.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// `vehicle sweep` arguments.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Simulated time of each turn, s.
+    #[arg(long, default_value = "300", value_parser = sim_duration_s)]
+    pub duration: f64,
+    /// Time step, s.
+    #[arg(long, default_value = "0.02", value_parser = dt_s)]
+    pub dt: f64,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write CSV and figures here.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// `vehicle glide` arguments.
+#[derive(Debug, Args)]
+pub struct GlideArgs {
+    /// Bow alpha on the dives (the climbs use the opposite), degrees.
+    #[arg(long, default_value = "3", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub bow_alpha: f64,
+    /// Time step, s.
+    #[arg(long, default_value = "0.02", value_parser = dt_s)]
+    pub dt: f64,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write CSV and figures here.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// `vehicle spiral` arguments.
+#[derive(Debug, Args)]
+pub struct SpiralArgs {
+    /// Bow alpha, degrees.
+    #[arg(long, default_value = "20", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub alpha: f64,
+    /// Bow beta, degrees.
+    #[arg(long, default_value = "-20", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub beta: f64,
+    /// Simulated time, s.
+    #[arg(long, default_value = "400", value_parser = sim_duration_s)]
+    pub duration: f64,
+    /// Time step, s.
+    #[arg(long, default_value = "0.02", value_parser = dt_s)]
+    pub dt: f64,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the trajectory (CSV) and figures here.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// `vehicle depth-hold` arguments.
+#[derive(Debug, Args)]
+pub struct DepthHoldArgs {
+    /// Simulated time, s (the paper: 1200).
+    #[arg(long, default_value = "1200", value_parser = sim_duration_s)]
+    pub duration: f64,
+    /// Time step, s.
+    #[arg(long, default_value = "0.02", value_parser = dt_s)]
+    pub dt: f64,
+    /// The depth to hold, m.
+    #[arg(long, default_value = "10", value_parser = depth_m)]
+    pub depth: f64,
+    /// Mistrim: the vehicle this much heavier than neutral, kg.
+    #[arg(long, default_value = "0.05", allow_hyphen_values = true, value_parser = load_nm)]
+    pub trim_error: f64,
+    /// Depth sensor noise (standard deviation), m.
+    #[arg(long, default_value = "0.01", value_parser = depth_m)]
+    pub noise: f64,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the trajectory (CSV) and figures here.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 /// `hull` arguments.

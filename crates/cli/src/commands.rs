@@ -44,6 +44,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Mode(a) => crate::control::mode(&design, &a),
         Command::Hull(a) => hull(&design, &a),
         Command::Hydro(a) => crate::hydro::hydro(&design, &a),
+        Command::Vehicle(a) => crate::vehicle::vehicle(&design, &a),
         Command::Report(a) => crate::report::report(&design, &a),
         Command::Design(_) => Ok(()),
     }

@@ -25,6 +25,9 @@ pub enum CliError {
     /// A closed-loop run.
     #[error("control loop: {0}")]
     Loop(#[from] hugmb_control::sim::SimError),
+    /// A vehicle simulation or its parameters.
+    #[error("vehicle: {0}")]
+    Vehicle(#[from] hugmb_vehicle::VehicleError),
     /// The driving range.
     #[error("driving range: {0}")]
     Range(#[from] RangeError),

@@ -34,6 +34,7 @@ mod output;
 mod plot;
 mod report;
 mod torque;
+mod vehicle;
 
 use clap::Parser;
 use std::process::ExitCode;

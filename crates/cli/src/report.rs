@@ -10,6 +10,7 @@ use crate::output::{Table, ensure_dir, f, html_escape, write_text};
 use hugmb_design::{Design, FactsFile, evaluate, verdict};
 use hugmb_mechanism::{Attitude, jacobian, printed_eq316};
 use serde_json::json;
+use std::path::Path;
 
 struct Section {
     title: String,
@@ -523,6 +524,9 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
         figures: hfigs,
     });
 
+    // The whole vehicle (Sects. 2.3 and 5; the paper's future work).
+    let vj = vehicle_section(design, dir, &mut sections)?;
+
     let html = render(design, &sections);
     write_text(&dir.join("report.html"), &html)?;
     let summary = json!({
@@ -537,6 +541,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
         "dynamics": dyn_json,
         "control": ctl_json,
         "hydro": hydro_json,
+        "vehicle": vj,
         "figures": sections.iter().flat_map(|s| s.figures.iter().map(|f| f.0.clone())).collect::<Vec<_>>(),
     });
     let text = serde_json::to_string_pretty(&summary).unwrap_or_default();
@@ -560,6 +565,57 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
     }
     let _ = d(0.0);
     Ok(())
+}
+
+/// The vehicle section: the turning sweeps, the glide, a spiral and the
+/// 1200 s depth hold, with their figures; returns the JSON summary.
+fn vehicle_section(
+    design: &Design,
+    dir: &Path,
+    sections: &mut Vec<Section>,
+) -> Result<serde_json::Value> {
+    use crate::vehicle as ve;
+    let sw = ve::sweep(design, 300.0, 0.02)?;
+    let mut figs = ve::write_sweep(dir, &sw)?;
+    let gl = ve::glide_study(design, 3.0, 0.02)?;
+    figs.extend(ve::write_glide(dir, &gl)?);
+    let sp = ve::run_spiral(design, 20.0, -20.0, 400.0, 0.02)?;
+    figs.extend(ve::write_spiral(dir, &sp)?);
+    let dh = ve::run_depth_hold(design, 1200.0, 0.02, 10.0, 0.05, 0.01)?;
+    figs.extend(ve::write_depth(dir, &dh, 1200.0)?);
+    let [t1, t2, t3] = ve::sweep_tables(&sw);
+    let [g1, g2] = ve::glide_tables(&gl);
+    let steepest = gl
+        .curve
+        .iter()
+        .map(|p| p.dive.pitch_deg.abs())
+        .fold(0.0, f64::max);
+    sections.push(Section {
+        title: "The whole vehicle (Sects. 2.3, 5): turning, gliding, spiralling, holding depth".into(),
+        intro: "hugmb-vehicle: 6-DOF rigid body plus strip-theory added mass (Kirchhoff form, quaternions, NED), the                 geometry-derived loads of every element at its own velocity, buoyancy engine, movable mass, propeller, the bow's                 loads and its shift of mass, the bow's commands checked against the mechanism's reach (Phase II where s = 0                 cannot reach). The masses, actuators and gains are assumptions (the paper gives none). The paper's turning                 numbers come from a 2D CFD of a coasting hull; these are 3D with the speed held by the propeller."
+            .into(),
+        tables: vec![
+            t1,
+            t2,
+            t3,
+            g1,
+            g2,
+            ve::spiral_summary(&sp),
+            ve::depth_summary(&dh, 1200.0),
+        ],
+        figures: figs,
+    });
+    Ok(json!({
+        "turning_radius_m_at_minus30deg": sw.beta.last().map(|t| t.turning_radius_m),
+        "turning_radius_vs_beta": sw.beta.iter().map(|t| json!({"beta_deg": t.beta_deg, "turning_radius_m": t.turning_radius_m})).collect::<Vec<_>>(),
+        "turning_radius_vs_bow_ratio": sw.ratio.iter().map(|(k, t)| json!({"bow_ratio": k, "turning_radius_m": t.turning_radius_m})).collect::<Vec<_>>(),
+        "inverse_radius_vs_beta_fit": sw.inverse_fit,
+        "steady_dive_pitch_without_bow_deg": gl.curve.first().map(|p| p.dive.pitch_deg),
+        "steepest_steady_pitch_with_bow_deg": steepest,
+        "spiral": sp,
+        "depth_hold": dh,
+        "max_depth_error_m": dh.max_depth_error_m,
+    }))
 }
 
 /// The source of each comparison, in order (trajectory facts have several).

@@ -142,6 +142,9 @@ pub struct DesignFile {
     /// The hull (defaults: the assumed prototype hull).
     #[serde(default)]
     pub hull: HullSection,
+    /// The whole vehicle (defaults: hugmb-vehicle's assumed ones).
+    #[serde(default)]
+    pub vehicle: crate::vehicle::VehicleSection,
 }
 
 /// `[hull]`: the hull's shape (the paper's Table 1 is lost; defaults in
@@ -367,6 +370,13 @@ impl Design {
             field: "hull".into(),
             message: e.to_string(),
         })?;
+        crate::vehicle::vehicle(&file.hull, &file.vehicle)
+            .and_then(|_| file.vehicle.autopilot.autopilot())
+            .map_err(|e| DesignError::Dynamics {
+                path: path.to_string(),
+                field: "vehicle".into(),
+                message: e.to_string(),
+            })?;
         let mass = match &file.dynamics {
             None => None,
             Some(dy) => Some(dy.mass_properties().validated().map_err(|e| {

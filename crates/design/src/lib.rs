@@ -9,6 +9,7 @@
 //! | [`file`](mod@file) | the design-file schema, validation, the embedded default (designs/prototype.toml) |
 //! | [`facts`] | the facts file (designs/facts.toml) and the model's value of each fact |
 //! | [`fit`](mod@fit) | Levenberg-Marquardt fit of S, D0, L1, L3, L4 to the facts |
+//! | [`vehicle`](mod@vehicle) | `[vehicle]`: masses, actuators, autopilot gains |
 
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -18,6 +19,7 @@ pub mod error;
 pub mod facts;
 pub mod file;
 pub mod fit;
+pub mod vehicle;
 
 pub use control::ControlSection;
 pub use error::DesignError;
@@ -27,3 +29,4 @@ pub use file::{
     START_TOML,
 };
 pub use fit::{FitOptions, FitResult, FittedParam, evaluate, fit, verdict};
+pub use vehicle::{AutopilotSection, VehicleSection};

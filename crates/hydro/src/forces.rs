@@ -359,8 +359,14 @@ impl SlenderBodyModel {
         let n_pot = 2.0 * q * self.bow_base_area * ua;
         let n_cf = q * CDC * self.bow_planform * sin_d;
         let mut out = Loads6::default();
-        out.add_at(p1, [-n_pot * normal[0], -n_pot * normal[1], -n_pot * normal[2]]);
-        out.add_at(p2, [-n_cf * normal[0], -n_cf * normal[1], -n_cf * normal[2]]);
+        out.add_at(
+            p1,
+            [-n_pot * normal[0], -n_pot * normal[1], -n_pot * normal[2]],
+        );
+        out.add_at(
+            p2,
+            [-n_cf * normal[0], -n_cf * normal[1], -n_cf * normal[2]],
+        );
         out
     }
 
@@ -451,11 +457,7 @@ impl SlenderBodyModel {
         );
         let m = self.added * nu;
         let (a, b) = ([m[0], m[1], m[2]], [m[3], m[4], m[5]]);
-        let (wa, wb, va) = (
-            cross(f.rates, a),
-            cross(f.rates, b),
-            cross(f.velocity, a),
-        );
+        let (wa, wb, va) = (cross(f.rates, a), cross(f.rates, b), cross(f.velocity, a));
         Loads6 {
             force: [-wa[0], -wa[1], -wa[2]],
             moment: [-(wb[0] + va[0]), -(wb[1] + va[1]), -(wb[2] + va[2])],

@@ -81,6 +81,35 @@ impl BowEnvelope {
         Ok(())
     }
 
+    /// A reachable command for the attitude `att`: s = 0 (Phase I) if the
+    /// mechanism reaches it there, else the stroke nearest 0 that does
+    /// (Phase II, in 0.1 mm steps), else the reason it cannot.
+    pub fn reach(&self, att: Attitude) -> Result<BowCommand, VehicleError> {
+        let home = BowCommand {
+            attitude: att,
+            s: 0.0,
+        };
+        let first = match self.check(home) {
+            Ok(()) => return Ok(home),
+            Err(e) => e,
+        };
+        let step = 1e-4;
+        let n = ((self.geometry.s_max() - self.geometry.s_min()) / step).ceil() as usize;
+        for k in 1..=n {
+            for sign in [1.0, -1.0] {
+                let s = sign * k as f64 * step;
+                if s < self.geometry.s_min() - 1e-12 || s > self.geometry.s_max() + 1e-12 {
+                    continue;
+                }
+                let c = BowCommand { attitude: att, s };
+                if self.check(c).is_ok() {
+                    return Ok(c);
+                }
+            }
+        }
+        Err(first)
+    }
+
     /// The reachable command closest to `to` along the segment from `from`
     /// (which must be reachable; if it is not, `from` is returned unchanged).
     pub fn clamp_toward(&self, from: BowCommand, to: BowCommand) -> BowCommand {

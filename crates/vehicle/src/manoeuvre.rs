@@ -48,9 +48,9 @@ impl Default for Autopilot {
         Autopilot {
             speed_kp: 20.0,
             speed_ki: 4.0,
-            depth_kp: 0.3,
-            depth_ki: 0.01,
-            depth_kd: 1.0,
+            depth_kp: 15f64.to_radians(),
+            depth_ki: 0.5f64.to_radians(),
+            depth_kd: 60f64.to_radians(),
             max_pitch: 20f64.to_radians(),
             pitch_kp: 2.0,
             pitch_kd: 2.0,
@@ -213,6 +213,8 @@ pub struct TurnResult {
     pub beta_deg: f64,
     /// Speed held (target), m/s.
     pub speed_target_m_s: f64,
+    /// The stroke the mechanism needs for this beta (0: Phase I), mm.
+    pub stroke_mm: f64,
     /// Turning radius (circle fitted to the plan-view track of the last
     /// half), m.
     pub turning_radius_m: f64,
@@ -250,9 +252,9 @@ pub fn turn(
 ) -> Result<TurnResult, VehicleError> {
     check_run(spec.duration, spec.dt)?;
     check_speed(spec.speed)?;
-    let bow = BowCommand::new(spec.alpha, spec.beta, 0.0);
+    let mut bow = BowCommand::new(spec.alpha, spec.beta, 0.0);
     if let Some(e) = env {
-        e.check(bow)?;
+        bow = e.reach(bow.attitude)?;
     }
     let ap = Autopilot::default();
     let x0 = state(
@@ -298,13 +300,17 @@ pub fn turn(
     Ok(TurnResult {
         beta_deg: spec.beta.to_degrees(),
         speed_target_m_s: spec.speed,
+        stroke_mm: bow.s * 1e3,
         turning_radius_m: radius,
         turning_radius_body_lengths: radius / v.hull.length,
         kinematic_radius_m: vh / yaw_rate_world.to_radians().abs(),
         yaw_rate_deg_s: r_mean,
         speed_m_s: mean(half.iter().map(|s| s.speed_m_s)),
         roll_deg: mean(half.iter().map(|s| s.roll_deg)),
-        sideslip_deg: mean(half.iter().map(|s| (s.v_m_s / s.speed_m_s).asin().to_degrees())),
+        sideslip_deg: mean(
+            half.iter()
+                .map(|s| (s.v_m_s / s.speed_m_s).asin().to_degrees()),
+        ),
         depth_change_m: log.last().map_or(0.0, |s| s.depth_m) - 10.0,
         thrust_n: mean(half.iter().map(|s| s.thrust_n)),
         samples: log,
@@ -430,11 +436,16 @@ pub fn glide(
         glide_settings(v, spec, true),
         glide_settings(v, spec, false),
     );
+    let (mut dive, mut climb) = (dive, climb);
     if let Some(e) = env {
-        e.check(dive.bow)?;
-        e.check(climb.bow)?;
+        dive.bow = e.reach(dive.bow.attitude)?;
+        climb.bow = e.reach(climb.bow.attitude)?;
     }
-    let x0 = state([0.0, 0.0, spec.top_m], [0.0; 3], [0.05, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let x0 = state(
+        [0.0, 0.0, spec.top_m],
+        [0.0; 3],
+        [0.05, 0.0, 0.0, 0.0, 0.0, 0.0],
+    );
     let mut sim = Sim::new(v, env, x0, Actuators::default(), spec.dt)?;
     let mut diving = true;
     let mut legs_done = 0usize;
@@ -562,14 +573,14 @@ pub fn spiral(
 ) -> Result<SpiralResult, VehicleError> {
     check_run(spec.duration, spec.dt)?;
     let p = &v.params;
-    let cmd = Actuators {
+    let mut cmd = Actuators {
         bow: BowCommand::new(spec.alpha, spec.beta, 0.0),
         buoyancy: -spec.buoyancy_fraction.clamp(0.0, 1.0) * p.buoyancy_max,
         movable: spec.movable_fraction.clamp(-1.0, 1.0) * p.movable_travel,
         thrust: spec.thrust,
     };
     if let Some(e) = env {
-        e.check(cmd.bow)?;
+        cmd.bow = e.reach(cmd.bow.attitude)?;
     }
     let x0 = state([0.0, 0.0, 5.0], [0.0; 3], [0.2, 0.0, 0.0, 0.0, 0.0, 0.0]);
     let mut sim = Sim::new(v, env, x0, Actuators::default(), spec.dt)?;
@@ -815,7 +826,7 @@ pub fn glide_curve(
         );
         act.thrust = 0.0;
         if let Some(e) = env {
-            e.check(act.bow)?;
+            act.bow = e.reach(act.bow.attitude)?;
         }
         let g = match out.last() {
             Some(p) => crate::steady::steady_glide_near(v, &act, &p.dive),

@@ -270,8 +270,14 @@ impl Vehicle {
             h.moment[2] + mg[2],
         );
         let p = fr.mass_matrix * nu;
-        let (pv, pw) = (Vector3::new(p[0], p[1], p[2]), Vector3::new(p[3], p[4], p[5]));
-        let (v, w) = (Vector3::new(nu[0], nu[1], nu[2]), Vector3::new(nu[3], nu[4], nu[5]));
+        let (pv, pw) = (
+            Vector3::new(p[0], p[1], p[2]),
+            Vector3::new(p[3], p[4], p[5]),
+        );
+        let (v, w) = (
+            Vector3::new(nu[0], nu[1], nu[2]),
+            Vector3::new(nu[3], nu[4], nu[5]),
+        );
         let a = w.cross(&pv);
         let b = w.cross(&pw) + v.cross(&pv);
         (tau, Vector6::new(a[0], a[1], a[2], b[0], b[1], b[2]))

@@ -1,0 +1,719 @@
+//! `hugmb vehicle`: the whole glider manoeuvring with its bow (hugmb-vehicle):
+//! steady turns beside Figs 11-12, the sawtooth glide and the steady-glide
+//! pitch against the bow's alpha beside Sect. 5's 43.8 / 61.3 deg, a
+//! spiral, depth hold beside "0.1 m within 1200 s", and the turning-radius
+//! sweeps. Every result is a table (text, CSV with --out, JSON with --json)
+//! and the trajectories are figures.
+
+use crate::analysis as an;
+use crate::args::{VehicleArgs, VehicleCommand};
+use crate::error::{CliError, Result};
+use crate::output::{Table, ensure_dir, f, print_json};
+use crate::plot::{self, Kind, Ref, Series};
+use hugmb_design::Design;
+use hugmb_vehicle::manoeuvre::{
+    Autopilot, DepthHoldResult, DepthHoldSpec, GlidePoint, GlideResult, GlideSpec, LineFit,
+    SpiralResult, SpiralSpec, TurnResult, TurnSpec, depth_hold, fit_line, glide, glide_curve,
+    spiral, turn,
+};
+use hugmb_vehicle::{BowEnvelope, Sample, Vehicle};
+use serde_json::json;
+use std::path::Path;
+
+/// The vehicle, the mechanism's reach and the autopilot of a design.
+pub fn setup(design: &Design) -> Result<(Vehicle, BowEnvelope, Autopilot)> {
+    let v = hugmb_design::vehicle::vehicle(&design.file.hull, &design.file.vehicle)?;
+    let env = BowEnvelope {
+        geometry: design.geometry,
+        drive_box: an::range(design)?.drive_box(),
+    };
+    let ap = design.file.vehicle.autopilot.autopilot()?;
+    Ok((v, env, ap))
+}
+
+/// A vehicle with another bow-to-body ratio (the rest of the design kept).
+fn with_bow_ratio(design: &Design, ratio: f64) -> Result<Vehicle> {
+    let mut hull = design.file.hull;
+    hull.bow_ratio = ratio;
+    Ok(hugmb_design::vehicle::vehicle(&hull, &design.file.vehicle)?)
+}
+
+/// The turning-radius sweeps of Figs 11b and 12.
+pub struct Sweep {
+    /// Against beta at the design speed.
+    pub beta: Vec<TurnResult>,
+    /// Against speed at beta = -30 deg.
+    pub speed: Vec<TurnResult>,
+    /// Against the bow-to-body ratio at -30 deg, 0.5 m/s: (ratio, result).
+    pub ratio: Vec<(f64, TurnResult)>,
+    /// 1/R against beta (1/m per deg).
+    pub inverse_fit: Option<LineFit>,
+    /// R against beta (m per deg).
+    pub radius_fit: Option<LineFit>,
+}
+
+/// The betas of Fig 11, deg.
+pub const BETAS: [f64; 5] = [-10.0, -15.0, -20.0, -25.0, -30.0];
+/// The speeds of Fig 12a, m/s.
+pub const SPEEDS: [f64; 4] = [0.25, 0.5, 0.75, 1.0];
+/// The bow-to-body ratios of Fig 12b.
+pub const RATIOS: [f64; 5] = [0.1, 0.125, 0.15, 0.2, 0.25];
+
+/// Runs the sweeps.
+pub fn sweep(design: &Design, duration: f64, dt: f64) -> Result<Sweep> {
+    let (v, env, _) = setup(design)?;
+    let spec = |beta: f64, speed: f64| TurnSpec {
+        beta: beta.to_radians(),
+        speed,
+        duration,
+        dt,
+        ..TurnSpec::default()
+    };
+    let beta = BETAS
+        .iter()
+        .map(|b| turn(&v, Some(&env), &spec(*b, 0.5)))
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    let speed = SPEEDS
+        .iter()
+        .map(|s| turn(&v, Some(&env), &spec(-30.0, *s)))
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    let mut ratio = Vec::new();
+    for r in RATIOS {
+        let vr = with_bow_ratio(design, r)?;
+        ratio.push((r, turn(&vr, Some(&env), &spec(-30.0, 0.5))?));
+    }
+    let b: Vec<f64> = beta.iter().map(|t| t.beta_deg).collect();
+    let inv: Vec<f64> = beta.iter().map(|t| 1.0 / t.turning_radius_m).collect();
+    let rad: Vec<f64> = beta.iter().map(|t| t.turning_radius_m).collect();
+    Ok(Sweep {
+        inverse_fit: fit_line(&b, &inv),
+        radius_fit: fit_line(&b, &rad),
+        beta,
+        speed,
+        ratio,
+    })
+}
+
+fn turn_table(title: &str, rows: &[(String, &TurnResult)]) -> Table {
+    let mut t = Table::new(
+        title,
+        &[
+            "case",
+            "beta_deg",
+            "stroke_mm",
+            "speed_m_s",
+            "turning_radius_m",
+            "radius_body_lengths",
+            "kinematic_radius_m",
+            "yaw_rate_deg_s",
+            "roll_deg",
+            "sideslip_deg",
+            "depth_change_m",
+            "thrust_n",
+        ],
+    );
+    for (case, r) in rows {
+        t.row([
+            case.clone(),
+            f(r.beta_deg, 1),
+            f(r.stroke_mm, 1),
+            f(r.speed_m_s, 3),
+            f(r.turning_radius_m, 3),
+            f(r.turning_radius_body_lengths, 3),
+            f(r.kinematic_radius_m, 3),
+            f(r.yaw_rate_deg_s, 3),
+            f(r.roll_deg, 2),
+            f(r.sideslip_deg, 2),
+            f(r.depth_change_m, 2),
+            f(r.thrust_n, 3),
+        ]);
+    }
+    t
+}
+
+/// The sweep's tables: against beta, speed, bow ratio.
+pub fn sweep_tables(s: &Sweep) -> [Table; 3] {
+    let rb: Vec<(String, &TurnResult)> = s
+        .beta
+        .iter()
+        .map(|r| (format!("beta {}", r.beta_deg), r))
+        .collect();
+    let rs: Vec<(String, &TurnResult)> = s
+        .speed
+        .iter()
+        .map(|r| (format!("{} m/s", r.speed_target_m_s), r))
+        .collect();
+    let rr: Vec<(String, &TurnResult)> = s
+        .ratio
+        .iter()
+        .map(|(k, r)| (format!("bow ratio {k}"), r))
+        .collect();
+    [
+        turn_table(
+            "Fig 11b: steady turn against the bow's beta at 0.5 m/s (paper: 3.616 m = 2.26 BL at -30 deg)",
+            &rb,
+        ),
+        turn_table(
+            "Fig 12a: steady turn against speed at beta = -30 deg (paper: small effect at low speed)",
+            &rs,
+        ),
+        turn_table(
+            "Fig 12b: steady turn against the bow-to-body ratio at beta = -30 deg, 0.5 m/s (paper: 0.392 m = 0.245 BL at 1/4)",
+            &rr,
+        ),
+    ]
+}
+
+fn samples_csv(path: &Path, s: &[Sample]) -> Result<()> {
+    let mut w = csv::Writer::from_path(path).map_err(|e| CliError::write(path, e))?;
+    for x in s {
+        w.serialize(x).map_err(|e| CliError::write(path, e))?;
+    }
+    w.flush().map_err(|e| CliError::write(path, e))
+}
+
+fn series(label: &str, s: &[Sample], x: fn(&Sample) -> f64, y: fn(&Sample) -> f64) -> Series {
+    Series::new(label, Kind::Line, s.iter().map(|p| (x(p), y(p))).collect())
+}
+
+/// Figures: (file, caption).
+pub type Figs = Vec<(String, String)>;
+
+/// Writes the sweep's CSV and figures.
+pub fn write_sweep(dir: &Path, s: &Sweep) -> Result<Figs> {
+    ensure_dir(dir)?;
+    let [a, b, c] = sweep_tables(s);
+    a.write_csv(&dir.join("fig11b_radius_vs_beta.csv"))?;
+    b.write_csv(&dir.join("fig12a_radius_vs_speed.csv"))?;
+    c.write_csv(&dir.join("fig12b_radius_vs_bow_ratio.csv"))?;
+    let mut figs = Vec::new();
+    let tracks: Vec<Series> = s
+        .beta
+        .iter()
+        .map(|r| {
+            series(
+                &format!("beta = {} deg", r.beta_deg),
+                &r.samples,
+                |p| p.east_m,
+                |p| p.north_m,
+            )
+        })
+        .collect();
+    plot::chart(
+        &dir.join("fig11a_turn_tracks.svg"),
+        "Fig 11(a): plan view of the turns at 0.5 m/s (6-DOF, propeller holding speed)",
+        "east (m)",
+        "north (m)",
+        &tracks,
+        &[],
+    )?;
+    figs.push((
+        "fig11a_turn_tracks.svg".into(),
+        "Fig 11(a): the tracks of the steady turns for beta from -10 to -30 deg (hugmb-vehicle, 6-DOF).".into(),
+    ));
+    let pts = |rows: &[&TurnResult], x: fn(&TurnResult) -> f64| -> Vec<(f64, f64)> {
+        rows.iter().map(|r| (x(r), r.turning_radius_m)).collect()
+    };
+    let beta: Vec<&TurnResult> = s.beta.iter().collect();
+    plot::chart(
+        &dir.join("fig11b_radius_vs_beta.svg"),
+        "Fig 11(b): turning radius against the bow's beta",
+        "beta (deg)",
+        "turning radius (m)",
+        &[
+            Series::new("hugmb (6-DOF)", Kind::Line, pts(&beta, |r| r.beta_deg)),
+            Series::new("paper, -30 deg", Kind::Dots, vec![(-30.0, 3.616)]),
+        ],
+        &[],
+    )?;
+    figs.push((
+        "fig11b_radius_vs_beta.svg".into(),
+        "Fig 11(b): turning radius against beta; the paper's 3.616 m at -30 deg as a dot.".into(),
+    ));
+    let speed: Vec<&TurnResult> = s.speed.iter().collect();
+    plot::chart(
+        &dir.join("fig12a_radius_vs_speed.svg"),
+        "Fig 12(a): turning radius against speed, beta = -30 deg",
+        "speed (m/s)",
+        "turning radius (m)",
+        &[Series::new(
+            "hugmb (6-DOF)",
+            Kind::Line,
+            pts(&speed, |r| r.speed_target_m_s),
+        )],
+        &[],
+    )?;
+    figs.push((
+        "fig12a_radius_vs_speed.svg".into(),
+        "Fig 12(a): turning radius against the speed held by the propeller.".into(),
+    ));
+    plot::chart(
+        &dir.join("fig12b_radius_vs_bow_ratio.svg"),
+        "Fig 12(b): turning radius against the bow-to-body ratio, beta = -30 deg",
+        "bow-to-body ratio L_B / L",
+        "turning radius (m)",
+        &[
+            Series::new(
+                "hugmb (6-DOF)",
+                Kind::Line,
+                s.ratio
+                    .iter()
+                    .map(|(k, r)| (*k, r.turning_radius_m))
+                    .collect(),
+            ),
+            Series::new("paper, 1/4", Kind::Dots, vec![(0.25, 0.392)]),
+        ],
+        &[],
+    )?;
+    figs.push((
+        "fig12b_radius_vs_bow_ratio.svg".into(),
+        "Fig 12(b): turning radius against the bow-to-body ratio; the paper's 0.392 m at 1/4 as a dot.".into(),
+    ));
+    Ok(figs)
+}
+
+/// The sawtooth glides (without and with the bow) and the steady-glide
+/// curve against alpha.
+pub struct GlideStudy {
+    /// Without the bow.
+    pub plain: GlideResult,
+    /// With the bow at the given alpha.
+    pub bow: GlideResult,
+    /// Steady dive against alpha.
+    pub curve: Vec<GlidePoint>,
+}
+
+/// Runs the glide study.
+pub fn glide_study(design: &Design, bow_alpha_deg: f64, dt: f64) -> Result<GlideStudy> {
+    let (v, env, _) = setup(design)?;
+    let spec = GlideSpec {
+        dt,
+        ..GlideSpec::default()
+    };
+    let plain = glide(&v, Some(&env), &spec)?;
+    let bow = glide(
+        &v,
+        Some(&env),
+        &GlideSpec {
+            bow_alpha: bow_alpha_deg.to_radians(),
+            ..spec
+        },
+    )?;
+    let curve = glide_curve(&v, Some(&env), 30f64.to_radians(), 0.5f64.to_radians())?;
+    Ok(GlideStudy { plain, bow, curve })
+}
+
+/// The glide tables.
+pub fn glide_tables(g: &GlideStudy) -> [Table; 2] {
+    let mut t = Table::new(
+        "Sawtooth glide (Sect. 5), buoyancy engine and movable mass at their limits, propeller off: each leg's mean over its second half",
+        &[
+            "bow_alpha_deg",
+            "leg",
+            "pitch_deg",
+            "speed_m_s",
+            "vertical_speed_m_s",
+            "duration_s",
+        ],
+    );
+    for r in [&g.plain, &g.bow] {
+        for (k, l) in r.legs.iter().enumerate() {
+            t.row([
+                f(r.bow_alpha_deg, 1),
+                format!("{} {}", k + 1, if l.diving { "dive" } else { "climb" }),
+                f(l.pitch_deg, 2),
+                f(l.speed_m_s, 3),
+                f(l.vertical_speed_m_s, 3),
+                f(l.duration_s, 1),
+            ]);
+        }
+    }
+    let mut c = Table::new(
+        "Steady dive against the bow's alpha (equilibrium of the 6-DOF model; the paper: 43.8 deg rising to 61.3 deg with the bow)",
+        &[
+            "bow_alpha_deg",
+            "pitch_deg",
+            "aoa_deg",
+            "glide_angle_deg",
+            "speed_m_s",
+            "sink_rate_m_s",
+        ],
+    );
+    for p in &g.curve {
+        c.row([
+            f(p.bow_alpha_deg, 1),
+            f(p.dive.pitch_deg, 2),
+            f(p.dive.aoa_deg, 2),
+            f(p.dive.glide_angle_deg, 2),
+            f(p.dive.speed_m_s, 3),
+            f(p.dive.sink_rate_m_s, 3),
+        ]);
+    }
+    [t, c]
+}
+
+/// Writes the glide CSV and figures.
+pub fn write_glide(dir: &Path, g: &GlideStudy) -> Result<Figs> {
+    ensure_dir(dir)?;
+    let [t, c] = glide_tables(g);
+    t.write_csv(&dir.join("vehicle_glide_legs.csv"))?;
+    c.write_csv(&dir.join("vehicle_glide_pitch_vs_alpha.csv"))?;
+    samples_csv(&dir.join("vehicle_glide_plain.csv"), &g.plain.samples)?;
+    samples_csv(&dir.join("vehicle_glide_bow.csv"), &g.bow.samples)?;
+    let lab = |r: &GlideResult| format!("bow alpha = {} deg", r.bow_alpha_deg);
+    plot::chart(
+        &dir.join("vehicle_glide_depth.svg"),
+        "Sawtooth glide: depth against time",
+        "t (s)",
+        "depth (m, down)",
+        &[
+            series(&lab(&g.plain), &g.plain.samples, |p| p.t_s, |p| -p.depth_m),
+            series(&lab(&g.bow), &g.bow.samples, |p| p.t_s, |p| -p.depth_m),
+        ],
+        &[],
+    )?;
+    plot::chart(
+        &dir.join("vehicle_glide_pitch.svg"),
+        "Sawtooth glide: pitch against time",
+        "t (s)",
+        "pitch (deg)",
+        &[
+            series(&lab(&g.plain), &g.plain.samples, |p| p.t_s, |p| p.pitch_deg),
+            series(&lab(&g.bow), &g.bow.samples, |p| p.t_s, |p| p.pitch_deg),
+        ],
+        &[
+            Ref::H(-43.8, "paper, no bow".into()),
+            Ref::H(-61.3, "paper, with bow".into()),
+        ],
+    )?;
+    plot::chart(
+        &dir.join("vehicle_glide_pitch_vs_alpha.svg"),
+        "Steady dive pitch against the bow's alpha",
+        "bow alpha (deg)",
+        "pitch (deg)",
+        &[Series::new(
+            "equilibrium",
+            Kind::Line,
+            g.curve
+                .iter()
+                .map(|p| (p.bow_alpha_deg, p.dive.pitch_deg))
+                .collect(),
+        )],
+        &[
+            Ref::H(-43.8, "paper, no bow".into()),
+            Ref::H(-61.3, "paper, with bow".into()),
+        ],
+    )?;
+    Ok(vec![
+        (
+            "vehicle_glide_depth.svg".into(),
+            "Sawtooth glide with and without the bow's pitch: depth against time.".into(),
+        ),
+        (
+            "vehicle_glide_pitch.svg".into(),
+            "Sawtooth glide: pitch against time; the paper's 43.8 and 61.3 deg as lines.".into(),
+        ),
+        (
+            "vehicle_glide_pitch_vs_alpha.svg".into(),
+            "The steady dive's pitch against the bow's alpha (equilibria of the same model, continued until the vehicle goes vertical).".into(),
+        ),
+    ])
+}
+
+/// Writes a trajectory's CSV and its plan-view, depth and attitude figures.
+fn write_run(dir: &Path, stem: &str, title: &str, s: &[Sample]) -> Result<Figs> {
+    ensure_dir(dir)?;
+    samples_csv(&dir.join(format!("{stem}.csv")), s)?;
+    let plan = format!("{stem}_plan.svg");
+    plot::chart(
+        &dir.join(&plan),
+        &format!("{title}: plan view"),
+        "east (m)",
+        "north (m)",
+        &[series("track", s, |p| p.east_m, |p| p.north_m)],
+        &[],
+    )?;
+    let depth = format!("{stem}_depth.svg");
+    plot::chart(
+        &dir.join(&depth),
+        &format!("{title}: depth"),
+        "t (s)",
+        "depth (m, down)",
+        &[series("depth", s, |p| p.t_s, |p| -p.depth_m)],
+        &[],
+    )?;
+    let att = format!("{stem}_attitude.svg");
+    plot::chart(
+        &dir.join(&att),
+        &format!("{title}: attitude and bow"),
+        "t (s)",
+        "deg",
+        &[
+            series("roll", s, |p| p.t_s, |p| p.roll_deg),
+            series("pitch", s, |p| p.t_s, |p| p.pitch_deg),
+            series("bow alpha", s, |p| p.t_s, |p| p.bow_alpha_deg),
+            series("bow beta", s, |p| p.t_s, |p| p.bow_beta_deg),
+        ],
+        &[],
+    )?;
+    Ok(vec![
+        (plan, format!("{title}: plan view.")),
+        (depth, format!("{title}: depth against time.")),
+        (
+            att,
+            format!("{title}: roll, pitch and the bow's angles against time."),
+        ),
+    ])
+}
+
+fn spiral_table(r: &SpiralResult) -> Table {
+    let mut t = Table::new(
+        "Spiral with the bow's alpha and beta together (heavy, propeller off), over the second half",
+        &[
+            "alpha_deg",
+            "beta_deg",
+            "radius_m",
+            "descent_rate_m_s",
+            "pitch_deg",
+            "roll_deg",
+            "speed_m_s",
+            "yaw_rate_deg_s",
+        ],
+    );
+    t.row([
+        f(r.alpha_deg, 1),
+        f(r.beta_deg, 1),
+        f(r.radius_m, 3),
+        f(r.descent_rate_m_s, 3),
+        f(r.pitch_deg, 2),
+        f(r.roll_deg, 2),
+        f(r.speed_m_s, 3),
+        f(r.yaw_rate_deg_s, 3),
+    ]);
+    t
+}
+
+fn depth_table(r: &DepthHoldResult, duration: f64) -> Table {
+    let mut t = Table::new(
+        &format!(
+            "Depth hold over {duration} s with bow-pitch compensation and the propeller (paper: within 0.1 m over 1200 s)"
+        ),
+        &[
+            "max_depth_error_m",
+            "max_after_60s_m",
+            "rms_depth_error_m",
+            "max_pitch_deg",
+            "max_bow_alpha_deg",
+            "speed_m_s",
+            "thrust_n",
+        ],
+    );
+    t.row([
+        f(r.max_depth_error_m, 4),
+        f(r.max_depth_error_after_60s_m, 4),
+        f(r.rms_depth_error_m, 4),
+        f(r.max_pitch_deg, 3),
+        f(r.max_bow_alpha_deg, 3),
+        f(r.speed_m_s, 3),
+        f(r.thrust_n, 3),
+    ]);
+    t
+}
+
+/// The depth-hold run of a design.
+pub fn run_depth_hold(
+    design: &Design,
+    duration: f64,
+    dt: f64,
+    depth: f64,
+    trim_kg: f64,
+    noise_m: f64,
+) -> Result<DepthHoldResult> {
+    let (v, env, ap) = setup(design)?;
+    Ok(depth_hold(
+        &v,
+        Some(&env),
+        &DepthHoldSpec {
+            depth_m: depth,
+            duration,
+            dt,
+            trim_error_kg: trim_kg,
+            depth_noise_m: noise_m,
+            autopilot: ap,
+            ..DepthHoldSpec::default()
+        },
+    )?)
+}
+
+/// The spiral run of a design.
+pub fn run_spiral(
+    design: &Design,
+    alpha_deg: f64,
+    beta_deg: f64,
+    duration: f64,
+    dt: f64,
+) -> Result<SpiralResult> {
+    let (v, env, _) = setup(design)?;
+    Ok(spiral(
+        &v,
+        Some(&env),
+        &SpiralSpec {
+            alpha: alpha_deg.to_radians(),
+            beta: beta_deg.to_radians(),
+            duration,
+            dt,
+            ..SpiralSpec::default()
+        },
+    )?)
+}
+
+/// Writes the depth-hold CSV and figures.
+pub fn write_depth(dir: &Path, r: &DepthHoldResult, duration: f64) -> Result<Figs> {
+    ensure_dir(dir)?;
+    depth_table(r, duration).write_csv(&dir.join("vehicle_depth_hold_summary.csv"))?;
+    let mut figs = write_run(dir, "vehicle_depth_hold", "Depth hold", &r.samples)?;
+    let d0 = r.samples.first().map_or(0.0, |s| s.depth_m);
+    plot::chart(
+        &dir.join("vehicle_depth_hold_error.svg"),
+        "Depth hold: depth error against time",
+        "t (s)",
+        "depth - reference (m)",
+        &[Series::new(
+            "hugmb (6-DOF)",
+            Kind::Line,
+            r.samples.iter().map(|s| (s.t_s, s.depth_m - d0)).collect(),
+        )],
+        &[
+            Ref::H(0.1, "paper's band".into()),
+            Ref::H(-0.1, String::new()),
+        ],
+    )?;
+    figs.push((
+        "vehicle_depth_hold_error.svg".into(),
+        "Depth hold: the depth error against time, with the paper's +-0.1 m band.".into(),
+    ));
+    Ok(figs)
+}
+
+/// `hugmb vehicle`.
+pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
+    match &a.command {
+        VehicleCommand::Turn(t) => {
+            let (v, env, _) = setup(design)?;
+            let r = turn(
+                &v,
+                Some(&env),
+                &TurnSpec {
+                    beta: t.beta.to_radians(),
+                    alpha: t.alpha.to_radians(),
+                    speed: t.speed,
+                    duration: t.duration,
+                    dt: t.dt,
+                    ..TurnSpec::default()
+                },
+            )?;
+            if let Some(dir) = &t.out {
+                write_run(dir, "vehicle_turn", "Steady turn", &r.samples)?;
+            }
+            if t.json {
+                return print_json(
+                    &json!({"turn": r, "paper_radius_m_at_minus30deg": 3.616, "body_length_m": v.hull.length}),
+                );
+            }
+            out!(
+                "{}",
+                turn_table("Steady turn (6-DOF)", &[("turn".into(), &r)]).render()
+            );
+        }
+        VehicleCommand::Sweep(s) => {
+            let sw = sweep(design, s.duration, s.dt)?;
+            if let Some(dir) = &s.out {
+                write_sweep(dir, &sw)?;
+            }
+            if s.json {
+                return print_json(&json!({
+                    "beta": sw.beta, "speed": sw.speed,
+                    "bow_ratio": sw.ratio.iter().map(|(k, r)| json!({"bow_ratio": k, "turn": r})).collect::<Vec<_>>(),
+                    "inverse_radius_vs_beta_fit": sw.inverse_fit, "radius_vs_beta_fit": sw.radius_fit,
+                    "paper": {"radius_m_at_minus30deg": 3.616, "radius_m_at_bow_ratio_quarter": 0.392},
+                }));
+            }
+            for t in sweep_tables(&sw) {
+                outln!("{}", t.render());
+            }
+            if let (Some(i), Some(r)) = (sw.inverse_fit, sw.radius_fit) {
+                outln!(
+                    "1/R = {:.4} + {:.5} beta_deg (R^2 = {:.4});  R = {:.3} + {:.4} beta_deg (R^2 = {:.4})",
+                    i.intercept,
+                    i.slope,
+                    i.r2,
+                    r.intercept,
+                    r.slope,
+                    r.r2
+                );
+            }
+        }
+        VehicleCommand::Glide(g) => {
+            let st = glide_study(design, g.bow_alpha, g.dt)?;
+            if let Some(dir) = &g.out {
+                write_glide(dir, &st)?;
+            }
+            let steepest = st
+                .curve
+                .iter()
+                .map(|p| p.dive.pitch_deg.abs())
+                .fold(0.0, f64::max);
+            if g.json {
+                return print_json(&json!({
+                    "without_bow": st.plain, "with_bow": st.bow, "steady_dive_vs_alpha": st.curve,
+                    "steepest_steady_pitch_without_bow_deg": st.curve.first().map(|p| p.dive.pitch_deg.abs()),
+                    "steepest_steady_pitch_with_bow_deg": steepest,
+                    "paper_max_pitch_deg": {"without_bow": 43.8, "with_bow": 61.3},
+                }));
+            }
+            for t in glide_tables(&st) {
+                outln!("{}", t.render());
+            }
+        }
+        VehicleCommand::Spiral(s) => {
+            let r = run_spiral(design, s.alpha, s.beta, s.duration, s.dt)?;
+            if let Some(dir) = &s.out {
+                write_run(dir, "vehicle_spiral", "Spiral", &r.samples)?;
+            }
+            if s.json {
+                return print_json(&json!({ "spiral": r }));
+            }
+            out!("{}", spiral_table(&r).render());
+        }
+        VehicleCommand::DepthHold(d) => {
+            let r = run_depth_hold(design, d.duration, d.dt, d.depth, d.trim_error, d.noise)?;
+            if let Some(dir) = &d.out {
+                write_depth(dir, &r, d.duration)?;
+            }
+            if d.json {
+                return print_json(&json!({
+                    "duration_s": d.duration, "dt_s": d.dt, "depth_m": d.depth,
+                    "max_depth_error_m": r.max_depth_error_m, "depth_hold": r,
+                    "paper_band_m": 0.1,
+                }));
+            }
+            out!("{}", depth_table(&r, d.duration).render());
+        }
+    }
+    Ok(())
+}
+
+/// The spiral's table (for the report).
+pub fn spiral_summary(r: &SpiralResult) -> Table {
+    spiral_table(r)
+}
+
+/// The depth hold's table (for the report).
+pub fn depth_summary(r: &DepthHoldResult, duration: f64) -> Table {
+    depth_table(r, duration)
+}
+
+/// Writes the spiral's CSV and figures (for the report).
+pub fn write_spiral(dir: &Path, r: &SpiralResult) -> Result<Figs> {
+    write_run(dir, "vehicle_spiral", "Spiral", &r.samples)
+}
