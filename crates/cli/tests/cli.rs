@@ -522,3 +522,105 @@ fn hydro_sweeps_fits_and_reads_tables() {
     fails(&["hydro", "--table", bad.to_str().unwrap()], &["--table"]);
     fails(&["hydro", "--speed", "0"], &["--speed"]);
 }
+
+#[test]
+fn vehicle_turn_and_depth_hold_json_have_the_issue_keys() {
+    let t = json(&[
+        "vehicle",
+        "turn",
+        "--beta",
+        "-20",
+        "--duration",
+        "120",
+        "--dt",
+        "0.05",
+        "--json",
+    ]);
+    let r = num(&t["turn"], "turning_radius_m");
+    assert!(r > 1.0 && r < 20.0, "{r}");
+    assert_eq!(num(&t["turn"], "beta_deg"), -20.0);
+    let d = json(&[
+        "vehicle",
+        "depth-hold",
+        "--duration",
+        "120",
+        "--dt",
+        "0.05",
+        "--json",
+    ]);
+    let e = num(&d, "max_depth_error_m");
+    assert!((0.0..0.5).contains(&e), "{e}");
+    assert_eq!(num(&d, "duration_s"), 120.0);
+}
+
+#[test]
+fn vehicle_commands_write_their_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    hugmb()
+        .args([
+            "vehicle",
+            "spiral",
+            "--duration",
+            "60",
+            "--dt",
+            "0.05",
+            "--out",
+            out,
+        ])
+        .assert()
+        .success();
+    hugmb()
+        .args(["vehicle", "glide", "--dt", "0.05", "--out", out])
+        .assert()
+        .success();
+    for f in [
+        "vehicle_spiral.csv",
+        "vehicle_spiral_plan.svg",
+        "vehicle_spiral_attitude.svg",
+        "vehicle_glide_pitch_vs_alpha.svg",
+        "vehicle_glide_legs.csv",
+    ] {
+        let p = dir.path().join(f);
+        assert!(
+            std::fs::metadata(&p)
+                .map(|m| m.len() > 100)
+                .unwrap_or(false),
+            "{f}"
+        );
+    }
+    let csv = std::fs::read_to_string(dir.path().join("vehicle_spiral.csv")).unwrap();
+    assert!(csv.starts_with("t_s,north_m,east_m,depth_m,roll_deg,pitch_deg"));
+}
+
+#[test]
+fn vehicle_bad_input_exits_2() {
+    fails(
+        &["vehicle", "turn", "--beta", "40"],
+        &["vehicle", "out of the mechanism's reach", "beta = 40.00"],
+    );
+    fails(&["vehicle", "turn", "--dt", "0"], &["--dt", "(0, 0.5]"]);
+    fails(&["vehicle", "turn", "--speed", "nan"], &["--speed"]);
+    fails(
+        &["vehicle", "depth-hold", "--trim-error", "3"],
+        &["trim_error_kg"],
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let proto = hugmb_design::PROTOTYPE_TOML;
+    let bad = dir.path().join("v.toml");
+    std::fs::write(
+        &bad,
+        proto.replace("ballast_bg_m = 0.005", "ballast_bg_m = -0.005"),
+    )
+    .unwrap();
+    fails(
+        &["--design", bad.to_str().unwrap(), "vehicle", "turn"],
+        &["vehicle", "ballast_bg_m"],
+    );
+    let bad = dir.path().join("h.toml");
+    std::fs::write(&bad, proto.replace("bow_ratio = 0.125", "bow_ratio = 1.5")).unwrap();
+    fails(
+        &["--design", bad.to_str().unwrap(), "vehicle", "turn"],
+        &["bow_ratio"],
+    );
+}

@@ -85,3 +85,40 @@ fn table_round_trips_through_csv() {
         "missing columns are refused"
     );
 }
+
+#[test]
+fn munk_moments_are_destabilising_and_do_no_work() {
+    let m = model();
+    // Nose up relative to the flow (w > 0): the potential moment pitches it
+    // further up; sideslip to starboard (v > 0): it yaws the nose to port.
+    let f = Flow::steady(0.5, 3f64.to_radians(), 0.0);
+    assert!(m.potential(&f).moment[1] > 0.0);
+    let f = Flow::steady(0.5, 0.0, 3f64.to_radians());
+    assert!(m.potential(&f).moment[2] < 0.0);
+    let f = Flow {
+        velocity: [0.6, -0.1, 0.2],
+        rates: [0.3, -0.2, 0.4],
+    };
+    let p = m.potential(&f).to_array();
+    let nu = [0.6, -0.1, 0.2, 0.3, -0.2, 0.4];
+    let power: f64 = (0..6).map(|k| p[k] * nu[k]).sum();
+    assert!(power.abs() < 1e-12, "{power}");
+}
+
+proptest::proptest! {
+    /// Every quasi-steady load opposes or is normal to its point's velocity:
+    /// the power they take out is never negative.
+    #[test]
+    fn quasi_steady_loads_dissipate(
+        u in -1.0..1.5f64, v in -0.5..0.5f64, w in -0.5..0.5f64,
+        p in -1.0..1.0f64, q in -1.0..1.0f64, r in -1.0..1.0f64,
+        a in -0.5..0.5f64, b in -0.5..0.5f64,
+    ) {
+        let m = model();
+        let f = Flow { velocity: [u, v, w], rates: [p, q, r] };
+        let l = m.quasi_steady(&f, &hugmb_hydro::BowPose::new(Attitude::new(a, b), 0.0)).to_array();
+        let nu = [u, v, w, p, q, r];
+        let power: f64 = (0..6).map(|k| l[k] * nu[k]).sum();
+        proptest::prop_assert!(power <= 1e-12, "{}", power);
+    }
+}

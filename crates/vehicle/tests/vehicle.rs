@@ -1,0 +1,351 @@
+//! The vehicle's identities and the checks: added mass positive
+//! definite, energy never rising without thrust and buoyancy, the steady
+//! glide found by simulation equal to the equilibrium, RK4 against the
+//! adaptive integrator, turning radius against beta, stability of the
+//! straight run, bad input refused.
+
+use hugmb_hydro::HullParams;
+use hugmb_vehicle::integrate::{dopri, rk4_step};
+use hugmb_vehicle::manoeuvre::*;
+use hugmb_vehicle::steady::steady_glide;
+use hugmb_vehicle::*;
+use nalgebra::DMatrix;
+use proptest::prelude::*;
+
+fn vehicle() -> Vehicle {
+    Vehicle::new(HullParams::default(), 1025.0, VehicleParams::default()).unwrap()
+}
+
+#[test]
+fn added_mass_and_mass_matrix_are_positive_definite_over_accepted_hulls() {
+    for ratio in [0.05, 0.125, 0.25, 0.4] {
+        for dia in [0.12, 0.2, 0.3] {
+            for fin in [0.0, 0.1, 0.2] {
+                let hull = HullParams {
+                    bow_ratio: ratio,
+                    diameter: dia,
+                    fin_height: fin,
+                    ..HullParams::default()
+                };
+                let Ok(h) = hull.validated() else { continue };
+                let v = Vehicle::new(h, 1025.0, VehicleParams::default()).unwrap();
+                let a = v.added_mass();
+                assert!((a - a.transpose()).amax() < 1e-12);
+                assert!(a.cholesky().is_some(), "ratio {ratio} dia {dia} fin {fin}");
+                let fr = v.frozen(&Actuators::default()).unwrap();
+                assert!(fr.mass_matrix().cholesky().is_some());
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_input_names_the_field() {
+    let bad = HullParams {
+        bow_ratio: 1.2,
+        ..HullParams::default()
+    };
+    match Vehicle::new(bad, 1025.0, VehicleParams::default()) {
+        Err(VehicleError::Hull(hugmb_hydro::HullError::Field { field, .. })) => {
+            assert_eq!(field, "bow_ratio")
+        }
+        other => panic!("{other:?}"),
+    }
+    let p = VehicleParams {
+        ballast_bg: -0.01,
+        ..VehicleParams::default()
+    };
+    assert!(matches!(
+        Vehicle::new(HullParams::default(), 1025.0, p),
+        Err(VehicleError::Field {
+            field: "ballast_bg_m",
+            ..
+        })
+    ));
+    let v = vehicle();
+    let t = TurnSpec {
+        speed: -0.5,
+        ..TurnSpec::default()
+    };
+    assert!(matches!(
+        turn(&v, None, &t),
+        Err(VehicleError::Field {
+            field: "speed_m_s",
+            ..
+        })
+    ));
+    let t = TurnSpec {
+        dt: f64::NAN,
+        ..TurnSpec::default()
+    };
+    assert!(matches!(
+        turn(&v, None, &t),
+        Err(VehicleError::Field { field: "dt_s", .. })
+    ));
+}
+
+/// Kinetic energy of body plus fluid with thrust and buoyancy off and the
+/// centre of gravity at B (no potential energy to exchange: no ballast
+/// arm, and a massless bow, whose deflection would move the centre of
+/// gravity).
+#[test]
+fn kinetic_energy_never_rises_without_thrust_or_buoyancy() {
+    let p = VehicleParams {
+        ballast_bg: 1e-12,
+        bow_mass: 0.0,
+        ..VehicleParams::default()
+    };
+    let v = Vehicle::new(HullParams::default(), 1025.0, p).unwrap();
+    for (bow, nu) in [
+        (BowCommand::HOME, [0.8, 0.1, -0.05, 0.3, 0.2, -0.4]),
+        (
+            BowCommand::new(0.3, -0.4, 0.0),
+            [0.5, -0.2, 0.1, -0.5, 0.1, 0.6],
+        ),
+    ] {
+        let act = Actuators {
+            bow,
+            ..Actuators::default()
+        };
+        let fr = v.frozen(&act).unwrap();
+        let mut x = state([0.0; 3], [0.2, -0.1, 0.5], nu);
+        let mut e = v.kinetic_energy(&fr, &x);
+        for _ in 0..5000 {
+            x = rk4_step(&v, &fr, &x, 0.01);
+            let e1 = v.kinetic_energy(&fr, &x);
+            assert!(e1 <= e + 1e-12 * e.max(1.0), "{e1} > {e}");
+            e = e1;
+        }
+        assert!(e < 0.5 * v.kinetic_energy(&fr, &state([0.0; 3], [0.0; 3], nu)));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    /// The Coriolis terms do no work (nu . C(nu) nu = 0), and the loads
+    /// without thrust and buoyancy only take energy out.
+    #[test]
+    fn coriolis_does_no_work_and_loads_dissipate(
+        u in -1.5..1.5f64, v_ in -0.5..0.5f64, w in -0.5..0.5f64,
+        p in -1.0..1.0f64, q in -1.0..1.0f64, r in -1.0..1.0f64,
+        a in -0.5..0.5f64, b in -0.5..0.5f64,
+    ) {
+        let veh = Vehicle::new(HullParams::default(), 1025.0, VehicleParams { ballast_bg: 1e-12, bow_mass: 0.0, ..VehicleParams::default() }).unwrap();
+        let act = Actuators { bow: BowCommand::new(a, b, 0.0), ..Actuators::default() };
+        let fr = veh.frozen(&act).unwrap();
+        let x = state([0.0; 3], [0.0; 3], [u, v_, w, p, q, r]);
+        let (tau, c) = veh.forces(&fr, &x);
+        let nu = nalgebra::Vector6::new(u, v_, w, p, q, r);
+        let scale = nu.norm().powi(2) * 100.0 + 1e-9;
+        prop_assert!(nu.dot(&c).abs() < 1e-10 * scale);
+        prop_assert!(nu.dot(&tau) <= 1e-10 * scale);
+    }
+
+    /// The derivative's kinematics: position rate is R(q) v (checked
+    /// against the Euler-angle rotation).
+    #[test]
+    fn position_rate_is_the_rotated_velocity(
+        phi in -1.0..1.0f64, th in -1.2..1.2f64, psi in -3.0..3.0f64,
+        u in -1.0..1.0f64, v_ in -1.0..1.0f64, w in -1.0..1.0f64,
+    ) {
+        let veh = vehicle();
+        let fr = veh.frozen(&Actuators::default()).unwrap();
+        let x = state([0.0; 3], [phi, th, psi], [u, v_, w, 0.0, 0.0, 0.0]);
+        let e = euler(&x);
+        prop_assert!((e[0] - phi).abs() < 1e-9 && (e[1] - th).abs() < 1e-9 && (e[2] - psi).abs() < 1e-9);
+        let rot = nalgebra::Rotation3::from_euler_angles(phi, th, psi);
+        let want = rot * nalgebra::Vector3::new(u, v_, w);
+        let d = veh.derivative(&fr, &x);
+        for k in 0..3 {
+            prop_assert!((d[k] - want[k]).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn rk4_agrees_with_the_adaptive_integrator() {
+    let v = vehicle();
+    let act = Actuators {
+        bow: BowCommand::new(0.1, -0.3, 0.0),
+        buoyancy: -2e-4,
+        movable: 0.01,
+        thrust: 2.0,
+    };
+    let fr = v.frozen(&act).unwrap();
+    let x0 = state([0.0; 3], [0.0; 3], [0.4, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let mut x = x0;
+    for _ in 0..1000 {
+        x = rk4_step(&v, &fr, &x, 0.02);
+    }
+    let (y, stats) = dopri(&v, &fr, &x0, 20.0, 1e-10).unwrap();
+    assert!(stats.accepted > 10);
+    let err = (x - y).amax();
+    assert!(err < 1e-6, "RK4 vs Dormand-Prince after 20 s: {err}");
+}
+
+#[test]
+fn simulated_steady_glide_matches_the_equilibrium() {
+    let v = vehicle();
+    for (alpha, buoy, mov) in [(0.0, -4e-4, 0.04), (0.0, 3e-4, -0.02), (0.03, -4e-4, 0.04)] {
+        let act = Actuators {
+            bow: BowCommand::new(alpha, 0.0, 0.0),
+            buoyancy: buoy,
+            movable: mov,
+            thrust: 0.0,
+        };
+        let eq = steady_glide(&v, &act).unwrap();
+        let x0 = state([0.0; 3], [0.0; 3], [0.1, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let mut sim = Sim::new(&v, None, x0, act, 0.05).unwrap();
+        sim.run(900.0, 0.0, |_, _, _| act).unwrap();
+        let s = sim.sample();
+        assert!(
+            (s.pitch_deg - eq.pitch_deg).abs() < 0.01,
+            "pitch {} vs {}",
+            s.pitch_deg,
+            eq.pitch_deg
+        );
+        assert!((s.speed_m_s - eq.speed_m_s).abs() < 1e-4);
+        assert!(s.roll_deg.abs() < 1e-6);
+        assert!(eq.residual < 1e-8);
+    }
+}
+
+/// Every eigenvalue of the straight run at 0.25 to 1.5 m/s (bar the yaw
+/// angle's zero) has a negative real part: the default wing station and
+/// fin were chosen by this test (docs/VALIDATION.md).
+#[test]
+fn straight_run_is_stable() {
+    let v = vehicle();
+    for speed in [0.25, 0.5, 1.0, 1.5] {
+        let x0 = state([0.0; 3], [0.0; 3], [speed, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        // Trim thrust by bisection on u'.
+        let (mut lo, mut hi) = (0.0, 20.0);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            let fr = v
+                .frozen(&Actuators {
+                    thrust: mid,
+                    ..Actuators::default()
+                })
+                .unwrap();
+            if v.derivative(&fr, &x0)[7] > 0.0 {
+                hi = mid
+            } else {
+                lo = mid
+            }
+        }
+        let fr = v
+            .frozen(&Actuators {
+                thrust: lo,
+                ..Actuators::default()
+            })
+            .unwrap();
+        let idx = [4usize, 5, 6, 7, 8, 9, 10, 11, 12];
+        let mut j = DMatrix::<f64>::zeros(9, 9);
+        for (c, &k) in idx.iter().enumerate() {
+            let (mut xp, mut xm) = (x0, x0);
+            xp[k] += 1e-6;
+            xm[k] -= 1e-6;
+            let (dp, dm) = (v.derivative(&fr, &xp), v.derivative(&fr, &xm));
+            for (r, &kk) in idx.iter().enumerate() {
+                j[(r, c)] = (dp[kk] - dm[kk]) / 2e-6;
+            }
+        }
+        let worst = j
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| z.re)
+            .filter(|re| re.abs() > 1e-6)
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(worst < 0.0, "unstable at {speed} m/s: {worst}");
+    }
+}
+
+#[test]
+fn turning_radius_falls_with_beta_and_its_inverse_is_nearly_linear() {
+    let v = vehicle();
+    let betas = [-10.0f64, -15.0, -20.0];
+    let res: Vec<TurnResult> = betas
+        .iter()
+        .map(|b| {
+            turn(
+                &v,
+                None,
+                &TurnSpec {
+                    beta: b.to_radians(),
+                    duration: 200.0,
+                    dt: 0.05,
+                    ..TurnSpec::default()
+                },
+            )
+            .unwrap()
+        })
+        .collect();
+    for w in res.windows(2) {
+        assert!(w[1].turning_radius_m < w[0].turning_radius_m);
+    }
+    for r in &res {
+        // Circle fit and speed / yaw rate agree in a steady turn.
+        assert!((r.turning_radius_m - r.kinematic_radius_m).abs() < 0.01 * r.turning_radius_m);
+        assert!((r.speed_m_s - 0.5).abs() < 0.01);
+    }
+    let inv: Vec<f64> = res.iter().map(|r| 1.0 / r.turning_radius_m).collect();
+    let fit = fit_line(&betas, &inv).unwrap();
+    // Over -10..-20 deg, 1/R is linear in beta to R^2 > 0.995.
+    assert!(fit.r2 > 0.995, "{fit:?}");
+    assert!(fit.slope < 0.0);
+    // Straight with the bow centred.
+    let s = turn(
+        &v,
+        None,
+        &TurnSpec {
+            beta: 0.0,
+            duration: 100.0,
+            dt: 0.05,
+            ..TurnSpec::default()
+        },
+    )
+    .unwrap();
+    assert!(s.yaw_rate_deg_s.abs() < 1e-9);
+}
+
+#[test]
+fn depth_hold_keeps_depth_and_refuses_bad_specs() {
+    let v = vehicle();
+    let r = depth_hold(
+        &v,
+        None,
+        &DepthHoldSpec {
+            duration: 300.0,
+            dt: 0.05,
+            ..DepthHoldSpec::default()
+        },
+    )
+    .unwrap();
+    assert!(r.max_depth_error_m < 0.1, "{}", r.max_depth_error_m);
+    assert!((r.speed_m_s - 0.5).abs() < 0.01);
+    let bad = DepthHoldSpec {
+        trim_error_kg: 5.0,
+        ..DepthHoldSpec::default()
+    };
+    assert!(matches!(
+        depth_hold(&v, None, &bad),
+        Err(VehicleError::Field {
+            field: "trim_error_kg",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn circle_fit_recovers_a_circle() {
+    let pts: Vec<(f64, f64)> = (0..50)
+        .map(|k| {
+            let t = k as f64 * 0.1;
+            (3.0 + 2.5 * t.cos(), -1.0 + 2.5 * t.sin())
+        })
+        .collect();
+    let ((cx, cy), r) = fit_circle(&pts).unwrap();
+    assert!((cx - 3.0).abs() < 1e-9 && (cy + 1.0).abs() < 1e-9 && (r - 2.5).abs() < 1e-9);
+    assert!(fit_circle(&pts[..2]).is_none());
+}
