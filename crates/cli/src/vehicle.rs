@@ -136,7 +136,7 @@ pub fn sweep_tables(s: &Sweep) -> [Table; 3] {
     let rb: Vec<(String, &TurnResult)> = s
         .beta
         .iter()
-        .map(|r| (format!("beta {}", r.beta_deg), r))
+        .map(|r| (format!("beta {:.0}", r.beta_deg), r))
         .collect();
     let rs: Vec<(String, &TurnResult)> = s
         .speed

@@ -143,7 +143,7 @@ impl BowPose {
 }
 
 /// Number of cross-flow strips along the hull.
-const STRIPS: usize = 24;
+const STRIPS: usize = 16;
 /// Stall cap on a lifting surface's incidence, rad (12 deg).
 const STALL: f64 = 0.2094;
 /// Allen-Perkins cross-flow drag coefficient of a circular section.

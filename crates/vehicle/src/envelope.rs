@@ -113,8 +113,11 @@ impl BowEnvelope {
     /// The reachable command closest to `to` along the segment from `from`
     /// (which must be reachable; if it is not, `from` is returned unchanged).
     pub fn clamp_toward(&self, from: BowCommand, to: BowCommand) -> BowCommand {
-        if self.check(to).is_ok() || self.check(from).is_err() {
-            return if self.check(to).is_ok() { to } else { from };
+        if to == from || self.check(to).is_ok() {
+            return to;
+        }
+        if self.check(from).is_err() {
+            return from;
         }
         let (mut lo, mut hi) = (0.0, 1.0);
         for _ in 0..24 {

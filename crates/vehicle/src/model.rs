@@ -72,7 +72,7 @@ pub struct Frozen {
     bow: BowPose,
     r_g: Vector3<f64>,
     mass_matrix: Matrix6<f64>,
-    inverse: Matrix6<f64>,
+    factor: nalgebra::Cholesky<f64, nalgebra::U6>,
     net_weight: f64,
     thrust: f64,
 }
@@ -234,7 +234,7 @@ impl Vehicle {
             bow,
             r_g,
             mass_matrix: mm,
-            inverse: chol.inverse(),
+            factor: chol,
             net_weight: self.mass - self.rho * (self.volume + a.buoyancy),
             thrust: a.thrust,
         })
@@ -286,7 +286,7 @@ impl Vehicle {
     /// The state's time derivative.
     pub fn derivative(&self, fr: &Frozen, x: &StateVec) -> StateVec {
         let (tau, c) = self.forces(fr, x);
-        let acc = fr.inverse * (tau - c);
+        let acc = fr.factor.solve(&(tau - c));
         let (qw, qx, qy, qz) = (x[3], x[4], x[5], x[6]);
         let n2 = qw * qw + qx * qx + qy * qy + qz * qz;
         let (u, v, w) = (x[7], x[8], x[9]);
