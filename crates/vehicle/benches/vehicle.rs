@@ -2,7 +2,7 @@
 //! the target, a 1200 s depth hold at dt = 0.02 s (60 000 steps)
 //! with the mechanism's reach checked on every bow command.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_main};
 use hugmb_hydro::HullParams;
 use hugmb_mechanism::{DesignLimits, Geometry, GeometryParams, driving_range};
 use hugmb_vehicle::integrate::rk4_step;
@@ -73,5 +73,10 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+// The macro generates an undocumented function.
+#[allow(missing_docs)]
+mod group {
+    criterion::criterion_group!(benches, super::bench);
+}
+use group::benches;
 criterion_main!(benches);

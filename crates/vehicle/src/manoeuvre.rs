@@ -461,7 +461,7 @@ pub fn glide(
         sim.actuate(&cmd);
         sim.step()?;
         k += 1;
-        if k % every == 0 {
+        if k.is_multiple_of(every) {
             let s = sim.sample();
             log.push(s);
             leg_log.push(s);

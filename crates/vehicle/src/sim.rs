@@ -214,7 +214,7 @@ impl<'a> Sim<'a> {
         } else {
             0
         };
-        let mut log = Vec::with_capacity(if every > 0 { steps / every + 2 } else { 0 });
+        let mut log = Vec::with_capacity(steps.checked_div(every).map_or(0, |n| n + 2));
         if every > 0 {
             log.push(self.sample());
         }
