@@ -124,10 +124,53 @@ pub fn chart(
     series: &[Series],
     refs: &[Ref],
 ) -> Result<()> {
+    draw(
+        path,
+        title,
+        (xlabel, ylabel),
+        series,
+        refs,
+        bounds(series, refs),
+    )
+}
+
+/// A plan view: the same as [`chart`] with one metre on x as long as one on
+/// y (a circle looks round).
+pub fn plan_chart(
+    path: &Path,
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    series: &[Series],
+) -> Result<()> {
+    let ((x0, x1), (y0, y1)) = bounds(series, &[]);
+    // The plotting area is about 764 x 450 px (860 x 560 less margins, the
+    // label areas and the caption).
+    let aspect = 764.0 / 450.0;
+    let (w, h) = (x1 - x0, y1 - y0);
+    let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    let (w, h) = if w / h < aspect {
+        (h * aspect, h)
+    } else {
+        (w, w / aspect)
+    };
+    let b = ((cx - 0.5 * w, cx + 0.5 * w), (cy - 0.5 * h, cy + 0.5 * h));
+    draw(path, title, (xlabel, ylabel), series, &[], b)
+}
+
+type Bounds = ((f64, f64), (f64, f64));
+
+fn draw(
+    path: &Path,
+    title: &str,
+    (xlabel, ylabel): (&str, &str),
+    series: &[Series],
+    refs: &[Ref],
+    ((x0, x1), (y0, y1)): Bounds,
+) -> Result<()> {
     let e = err(path);
     let root = SVGBackend::new(path, (860, 560)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
-    let ((x0, x1), (y0, y1)) = bounds(series, refs);
     let mut ch = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 20))
         .margin(16)

@@ -192,20 +192,19 @@ pub fn write_sweep(dir: &Path, s: &Sweep) -> Result<Figs> {
         .iter()
         .map(|r| {
             series(
-                &format!("beta = {} deg", r.beta_deg),
+                &format!("beta = {:.0} deg", r.beta_deg),
                 &r.samples,
                 |p| p.east_m,
                 |p| p.north_m,
             )
         })
         .collect();
-    plot::chart(
+    plot::plan_chart(
         &dir.join("fig11a_turn_tracks.svg"),
         "Fig 11(a): plan view of the turns at 0.5 m/s (6-DOF, propeller holding speed)",
         "east (m)",
         "north (m)",
         &tracks,
-        &[],
     )?;
     figs.push((
         "fig11a_turn_tracks.svg".into(),
@@ -306,7 +305,7 @@ pub fn glide_study(design: &Design, bow_alpha_deg: f64, dt: f64) -> Result<Glide
 /// The glide tables.
 pub fn glide_tables(g: &GlideStudy) -> [Table; 2] {
     let mut t = Table::new(
-        "Sawtooth glide (Sect. 5), buoyancy engine and movable mass at their limits, propeller off: each leg's mean over its second half",
+        "Sawtooth glide (Sect. 5), buoyancy engine and movable mass at their limits, propeller off: each leg's mean over its last quarter (dives from 5 to 150 m)",
         &[
             "bow_alpha_deg",
             "leg",
@@ -360,7 +359,7 @@ pub fn write_glide(dir: &Path, g: &GlideStudy) -> Result<Figs> {
     c.write_csv(&dir.join("vehicle_glide_pitch_vs_alpha.csv"))?;
     samples_csv(&dir.join("vehicle_glide_plain.csv"), &g.plain.samples)?;
     samples_csv(&dir.join("vehicle_glide_bow.csv"), &g.bow.samples)?;
-    let lab = |r: &GlideResult| format!("bow alpha = {} deg", r.bow_alpha_deg);
+    let lab = |r: &GlideResult| format!("bow alpha = {:.1} deg", r.bow_alpha_deg);
     plot::chart(
         &dir.join("vehicle_glide_depth.svg"),
         "Sawtooth glide: depth against time",
@@ -425,13 +424,12 @@ fn write_run(dir: &Path, stem: &str, title: &str, s: &[Sample]) -> Result<Figs> 
     ensure_dir(dir)?;
     samples_csv(&dir.join(format!("{stem}.csv")), s)?;
     let plan = format!("{stem}_plan.svg");
-    plot::chart(
+    plot::plan_chart(
         &dir.join(&plan),
         &format!("{title}: plan view"),
         "east (m)",
         "north (m)",
         &[series("track", s, |p| p.east_m, |p| p.north_m)],
-        &[],
     )?;
     let depth = format!("{stem}_depth.svg");
     plot::chart(
@@ -616,9 +614,11 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 write_run(dir, "vehicle_turn", "Steady turn", &r.samples)?;
             }
             if t.json {
-                return print_json(
-                    &json!({"turn": r, "paper_radius_m_at_minus30deg": 3.616, "body_length_m": v.hull.length}),
-                );
+                return print_json(&json!({
+                    "turning_radius_m": r.turning_radius_m,
+                    "turning_radius_body_lengths": r.turning_radius_body_lengths,
+                    "turn": r, "paper_radius_m_at_minus30deg": 3.616, "body_length_m": v.hull.length,
+                }));
             }
             out!(
                 "{}",

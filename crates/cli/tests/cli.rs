@@ -536,8 +536,9 @@ fn vehicle_turn_and_depth_hold_json_have_the_issue_keys() {
         "0.05",
         "--json",
     ]);
-    let r = num(&t["turn"], "turning_radius_m");
+    let r = num(&t, "turning_radius_m");
     assert!(r > 1.0 && r < 20.0, "{r}");
+    assert_eq!(num(&t["turn"], "turning_radius_m"), r);
     assert_eq!(num(&t["turn"], "beta_deg"), -20.0);
     let d = json(&[
         "vehicle",
@@ -616,6 +617,12 @@ fn vehicle_bad_input_exits_2() {
     fails(
         &["--design", bad.to_str().unwrap(), "vehicle", "turn"],
         &["vehicle", "ballast_bg_m"],
+    );
+    let bad = dir.path().join("l.toml");
+    std::fs::write(&bad, proto.replace("length_m = 1.6", "length_m = -1.6")).unwrap();
+    fails(
+        &["--design", bad.to_str().unwrap(), "vehicle", "depth-hold"],
+        &["length_m", "> 0"],
     );
     let bad = dir.path().join("h.toml");
     std::fs::write(&bad, proto.replace("bow_ratio = 0.125", "bow_ratio = 1.5")).unwrap();

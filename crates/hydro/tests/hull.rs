@@ -173,3 +173,39 @@ fn bad_fins_name_the_field() {
     };
     assert!(no_fin.validated().is_ok());
 }
+
+proptest! {
+    /// Every hull the validation accepts has a positive-definite added mass.
+    #[test]
+    fn accepted_hulls_have_positive_definite_added_mass(
+        length in 0.3..5.0f64, fineness in 3.0..20.0f64, ratio in 0.02..0.6f64,
+        n in 1.0..4.0f64, tail in 0.05..0.5f64, span in 1.05..8.0f64,
+        chord in 0.02..0.3f64, taper in 0.2..1.0f64, pos in 0.0..1.0f64,
+        fin in 0.0..0.4f64,
+    ) {
+        let d = length / fineness;
+        let p = HullParams {
+            length,
+            diameter: d,
+            bow_ratio: ratio,
+            nose_exponent: n,
+            tail_length: tail * length,
+            tail_angle: 0.15,
+            wing_span: span * d,
+            wing_root_chord: chord * length,
+            wing_tip_chord: taper * chord * length,
+            wing_position: pos * length,
+            wing_thickness: 0.05 * chord * length,
+            fin_height: fin * d,
+            fin_chord: 0.1 * length,
+            fin_position: 0.85 * length,
+        };
+        if let Ok(p) = p.validated() {
+            let m = added_mass(&p, 1025.0, -0.5 * p.length);
+            prop_assert!(m.is_ok());
+            let m = m.unwrap();
+            prop_assert!(m.cholesky().is_some());
+            prop_assert!((m - m.transpose()).amax() < 1e-9 * m.amax());
+        }
+    }
+}

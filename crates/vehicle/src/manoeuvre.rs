@@ -343,7 +343,7 @@ impl Default for GlideSpec {
         GlideSpec {
             bow_alpha: 0.0,
             top_m: 5.0,
-            bottom_m: 45.0,
+            bottom_m: 150.0,
             buoyancy_fraction: 1.0,
             movable_fraction: 1.0,
             cycles: 2,
@@ -358,11 +358,11 @@ impl Default for GlideSpec {
 pub struct Leg {
     /// Diving (true) or climbing.
     pub diving: bool,
-    /// Mean pitch over the leg's second half, deg.
+    /// Mean pitch over the leg's last quarter, deg.
     pub pitch_deg: f64,
-    /// Mean speed over the second half, m/s.
+    /// Mean speed over the last quarter, m/s.
     pub speed_m_s: f64,
-    /// Mean vertical speed over the second half, m/s (> 0 down).
+    /// Mean vertical speed over the last quarter, m/s (> 0 down).
     pub vertical_speed_m_s: f64,
     /// Leg duration, s.
     pub duration_s: f64,
@@ -375,7 +375,7 @@ pub struct GlideResult {
     pub bow_alpha_deg: f64,
     /// The legs.
     pub legs: Vec<Leg>,
-    /// Steepest steady pitch (largest |mean pitch| of a leg), deg.
+    /// Steepest leg pitch (largest |mean pitch| of a leg's last quarter), deg.
     pub steepest_pitch_deg: f64,
     /// The steady dive predicted by the equilibrium.
     pub predicted_dive: Option<SteadyGlide>,
@@ -469,7 +469,7 @@ pub fn glide(
         let d = sim.x[2];
         let turn_now = (diving && d >= spec.bottom_m) || (!diving && d <= spec.top_m);
         if turn_now || sim.t > max_t {
-            let second: Vec<&Sample> = leg_log.iter().skip(leg_log.len() / 2).collect();
+            let second: Vec<&Sample> = leg_log.iter().skip(3 * leg_log.len() / 4).collect();
             legs.push(Leg {
                 diving,
                 pitch_deg: mean(second.iter().map(|s| s.pitch_deg)),
