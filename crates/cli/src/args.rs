@@ -113,6 +113,9 @@ pub struct TurnArgs {
     /// Speed held by the propeller, m/s.
     #[arg(long, default_value = "0.5", value_parser = speed_m_s)]
     pub speed: f64,
+    /// Hold the starting depth with the bow's alpha (the depth autopilot) while turning.
+    #[arg(long)]
+    pub hold_depth: bool,
     /// Simulated time, s (the second half is measured).
     #[arg(long, default_value = "300", value_parser = sim_duration_s)]
     pub duration: f64,

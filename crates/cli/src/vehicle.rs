@@ -50,6 +50,8 @@ pub struct Sweep {
     pub inverse_fit: Option<LineFit>,
     /// R against beta (m per deg).
     pub radius_fit: Option<LineFit>,
+    /// At -30 deg and 0.5 m/s with the bow's alpha holding the depth.
+    pub held: TurnResult,
 }
 
 /// The betas of Fig 11, deg.
@@ -61,14 +63,23 @@ pub const RATIOS: [f64; 5] = [0.1, 0.125, 0.15, 0.2, 0.25];
 
 /// Runs the sweeps.
 pub fn sweep(design: &Design, duration: f64, dt: f64) -> Result<Sweep> {
-    let (v, env, _) = setup(design)?;
+    let (v, env, ap) = setup(design)?;
     let spec = |beta: f64, speed: f64| TurnSpec {
         beta: beta.to_radians(),
         speed,
         duration,
         dt,
+        autopilot: ap,
         ..TurnSpec::default()
     };
+    let held = turn(
+        &v,
+        Some(&env),
+        &TurnSpec {
+            hold_depth: true,
+            ..spec(-30.0, 0.5)
+        },
+    )?;
     let beta = BETAS
         .iter()
         .map(|b| turn(&v, Some(&env), &spec(*b, 0.5)))
@@ -91,6 +102,7 @@ pub fn sweep(design: &Design, duration: f64, dt: f64) -> Result<Sweep> {
         beta,
         speed,
         ratio,
+        held,
     })
 }
 
@@ -109,6 +121,7 @@ fn turn_table(title: &str, rows: &[(String, &TurnResult)]) -> Table {
             "roll_deg",
             "sideslip_deg",
             "depth_change_m",
+            "bow_alpha_deg",
             "thrust_n",
         ],
     );
@@ -125,6 +138,7 @@ fn turn_table(title: &str, rows: &[(String, &TurnResult)]) -> Table {
             f(r.roll_deg, 2),
             f(r.sideslip_deg, 2),
             f(r.depth_change_m, 2),
+            f(r.bow_alpha_deg, 2),
             f(r.thrust_n, 3),
         ]);
     }
@@ -137,6 +151,10 @@ pub fn sweep_tables(s: &Sweep) -> [Table; 3] {
         .beta
         .iter()
         .map(|r| (format!("beta {:.0}", r.beta_deg), r))
+        .chain(std::iter::once((
+            "beta -30, alpha holding depth".to_string(),
+            &s.held,
+        )))
         .collect();
     let rs: Vec<(String, &TurnResult)> = s
         .speed
@@ -597,7 +615,7 @@ pub fn write_depth(dir: &Path, r: &DepthHoldResult, duration: f64) -> Result<Fig
 pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
     match &a.command {
         VehicleCommand::Turn(t) => {
-            let (v, env, _) = setup(design)?;
+            let (v, env, ap) = setup(design)?;
             let r = turn(
                 &v,
                 Some(&env),
@@ -607,6 +625,8 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                     speed: t.speed,
                     duration: t.duration,
                     dt: t.dt,
+                    hold_depth: t.hold_depth,
+                    autopilot: ap,
                     ..TurnSpec::default()
                 },
             )?;
@@ -635,6 +655,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                     "beta": sw.beta, "speed": sw.speed,
                     "bow_ratio": sw.ratio.iter().map(|(k, r)| json!({"bow_ratio": k, "turn": r})).collect::<Vec<_>>(),
                     "inverse_radius_vs_beta_fit": sw.inverse_fit, "radius_vs_beta_fit": sw.radius_fit,
+                    "depth_held_at_minus30deg": sw.held,
                     "paper": {"radius_m_at_minus30deg": 3.616, "radius_m_at_bow_ratio_quarter": 0.392},
                 }));
             }

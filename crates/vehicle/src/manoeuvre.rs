@@ -191,6 +191,11 @@ pub struct TurnSpec {
     pub dt: f64,
     /// Log interval, s.
     pub log_every: f64,
+    /// Hold the starting depth with the bow's alpha (the depth autopilot)
+    /// instead of keeping alpha fixed.
+    pub hold_depth: bool,
+    /// The gains (speed loop, and the depth loop when `hold_depth`).
+    pub autopilot: Autopilot,
 }
 
 impl Default for TurnSpec {
@@ -202,6 +207,8 @@ impl Default for TurnSpec {
             duration: 300.0,
             dt: 0.02,
             log_every: 0.5,
+            hold_depth: false,
+            autopilot: Autopilot::default(),
         }
     }
 }
@@ -232,6 +239,10 @@ pub struct TurnResult {
     pub sideslip_deg: f64,
     /// Depth change over the run, m (> 0: deeper).
     pub depth_change_m: f64,
+    /// Whether the bow's alpha held the depth.
+    pub depth_held: bool,
+    /// Mean bow alpha over the second half, deg.
+    pub bow_alpha_deg: f64,
     /// Mean thrust, N.
     pub thrust_n: f64,
     /// The log.
@@ -256,7 +267,8 @@ pub fn turn(
     if let Some(e) = env {
         bow = e.reach(bow.attitude)?;
     }
-    let ap = Autopilot::default();
+    let ap = spec.autopilot;
+    let mut pilot = DepthPilot::new(ap, 10.0);
     let x0 = state(
         [0.0, 0.0, 10.0],
         [0.0; 3],
@@ -269,11 +281,17 @@ pub fn turn(
     };
     let mut sim = Sim::new(v, env, x0, act, spec.dt)?;
     let dt = spec.dt;
-    let log = sim.run(spec.duration, spec.log_every.max(dt), |_, x, _| Actuators {
-        bow,
-        buoyancy: 0.0,
-        movable: 0.0,
-        thrust: hold.thrust(&ap, v, x[7], dt),
+    let log = sim.run(spec.duration, spec.log_every.max(dt), |_, x, _| {
+        let mut b = bow;
+        if spec.hold_depth {
+            b.attitude.alpha = pilot.alpha(x, x[2], dt);
+        }
+        Actuators {
+            bow: b,
+            buoyancy: 0.0,
+            movable: 0.0,
+            thrust: hold.thrust(&ap, v, x[7], dt),
+        }
     })?;
     let half: Vec<&Sample> = log
         .iter()
@@ -312,6 +330,8 @@ pub fn turn(
                 .map(|s| (s.v_m_s / s.speed_m_s).asin().to_degrees()),
         ),
         depth_change_m: log.last().map_or(0.0, |s| s.depth_m) - 10.0,
+        depth_held: spec.hold_depth,
+        bow_alpha_deg: mean(half.iter().map(|s| s.bow_alpha_deg)),
         thrust_n: mean(half.iter().map(|s| s.thrust_n)),
         samples: log,
     })
@@ -606,6 +626,42 @@ pub fn spiral(
     })
 }
 
+/// The depth autopilot: depth error to a pitch command (PID with
+/// anti-windup), pitch error to the bow's alpha (PD).
+#[derive(Clone, Copy, Debug)]
+struct DepthPilot {
+    ap: Autopilot,
+    depth: f64,
+    integral: f64,
+}
+
+impl DepthPilot {
+    fn new(ap: Autopilot, depth: f64) -> Self {
+        DepthPilot {
+            ap,
+            depth,
+            integral: 0.0,
+        }
+    }
+
+    /// The bow's alpha for state `x` and a measured depth.
+    fn alpha(&mut self, x: &StateVec, measured_depth: f64, dt: f64) -> f64 {
+        let ap = &self.ap;
+        let e = euler(x);
+        let depth_err = measured_depth - self.depth;
+        // Depth rate: the third row of R times the body velocity.
+        let d_rate =
+            -e[1].sin() * x[7] + e[1].cos() * e[0].sin() * x[8] + e[1].cos() * e[0].cos() * x[9];
+        let raw = ap.depth_kp * depth_err + ap.depth_ki * self.integral + ap.depth_kd * d_rate;
+        let pitch_cmd = raw.clamp(-ap.max_pitch, ap.max_pitch);
+        if raw.abs() < ap.max_pitch || raw * depth_err < 0.0 {
+            self.integral += depth_err * dt;
+        }
+        (ap.pitch_kp * (e[1] - pitch_cmd) + ap.pitch_kd * x[11])
+            .clamp(-ap.max_bow_alpha, ap.max_bow_alpha)
+    }
+}
+
 /// A reproducible standard normal sequence (xorshift64* and Box-Muller):
 /// sensor noise needs no statistics crate.
 #[derive(Clone, Copy, Debug)]
@@ -739,27 +795,15 @@ pub fn depth_hold(
             allowed: "0 to 1 m",
         });
     }
-    let mut integral = 0.0;
+    let mut pilot = DepthPilot::new(ap, spec.depth_m);
     let mut noise = Gauss::new(spec.seed);
     let run = sim.run(
         spec.duration,
         spec.log_every.max(dt),
         |_, x: &StateVec, a: &Actuators| {
-            let e = euler(x);
-            let depth_err = x[2] + spec.depth_noise_m * noise.next() - spec.depth_m;
-            // Depth rate: the third row of R times the body velocity.
-            let d_rate = -e[1].sin() * x[7]
-                + e[1].cos() * e[0].sin() * x[8]
-                + e[1].cos() * e[0].cos() * x[9];
-            let raw = ap.depth_kp * depth_err + ap.depth_ki * integral + ap.depth_kd * d_rate;
-            let pitch_cmd = raw.clamp(-ap.max_pitch, ap.max_pitch);
-            if raw.abs() < ap.max_pitch || raw * depth_err < 0.0 {
-                integral += depth_err * dt;
-            }
-            let alpha = (ap.pitch_kp * (e[1] - pitch_cmd) + ap.pitch_kd * x[11])
-                .clamp(-ap.max_bow_alpha, ap.max_bow_alpha);
+            let measured = x[2] + spec.depth_noise_m * noise.next();
             Actuators {
-                bow: BowCommand::new(alpha, 0.0, 0.0),
+                bow: BowCommand::new(pilot.alpha(x, measured, dt), 0.0, 0.0),
                 buoyancy: a.buoyancy,
                 movable: 0.0,
                 thrust: hold.thrust(&ap, v, x[7], dt),

@@ -338,6 +338,31 @@ fn depth_hold_keeps_depth_and_refuses_bad_specs() {
 }
 
 #[test]
+fn the_bows_alpha_holds_depth_while_beta_turns() {
+    let v = vehicle();
+    let spec = TurnSpec {
+        beta: -20f64.to_radians(),
+        duration: 200.0,
+        dt: 0.05,
+        ..TurnSpec::default()
+    };
+    let free = turn(&v, None, &spec).unwrap();
+    let held = turn(
+        &v,
+        None,
+        &TurnSpec {
+            hold_depth: true,
+            ..spec
+        },
+    )
+    .unwrap();
+    assert!(free.depth_change_m > 1.0, "{}", free.depth_change_m);
+    assert!(held.depth_change_m.abs() < 0.05, "{}", held.depth_change_m);
+    assert!(held.bow_alpha_deg < 0.0 && held.bow_alpha_deg > -10.0);
+    assert!((held.turning_radius_m - free.turning_radius_m).abs() < 0.1 * free.turning_radius_m);
+}
+
+#[test]
 fn circle_fit_recovers_a_circle() {
     let pts: Vec<(f64, f64)> = (0..50)
         .map(|k| {
