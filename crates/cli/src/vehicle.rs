@@ -16,6 +16,7 @@ use hugmb_vehicle::manoeuvre::{
     SpiralResult, SpiralSpec, TurnResult, TurnSpec, depth_hold, fit_line, glide, glide_curve,
     spiral, turn,
 };
+use hugmb_vehicle::paper as pp;
 use hugmb_vehicle::{BowEnvelope, Sample, Vehicle};
 use serde_json::json;
 use std::path::Path;
@@ -239,7 +240,11 @@ pub fn write_sweep(dir: &Path, s: &Sweep) -> Result<Figs> {
         "turning radius (m)",
         &[
             Series::new("hugmb (6-DOF)", Kind::Line, pts(&beta, |r| r.beta_deg)),
-            Series::new("paper, -30 deg", Kind::Dots, vec![(-30.0, 3.616)]),
+            Series::new(
+                "paper, -30 deg",
+                Kind::Dots,
+                vec![(pp::TURN_BETA_DEG, pp::TURN_RADIUS_M)],
+            ),
         ],
         &[],
     )?;
@@ -278,7 +283,11 @@ pub fn write_sweep(dir: &Path, s: &Sweep) -> Result<Figs> {
                     .map(|(k, r)| (*k, r.turning_radius_m))
                     .collect(),
             ),
-            Series::new("paper, 1/4", Kind::Dots, vec![(0.25, 0.392)]),
+            Series::new(
+                "paper, 1/4",
+                Kind::Dots,
+                vec![(pp::BOW_RATIO_AT_MIN, pp::BOW_RATIO_RADIUS_M)],
+            ),
         ],
         &[],
     )?;
@@ -399,8 +408,8 @@ pub fn write_glide(dir: &Path, g: &GlideStudy) -> Result<Figs> {
             series(&lab(&g.bow), &g.bow.samples, |p| p.t_s, |p| p.pitch_deg),
         ],
         &[
-            Ref::H(-43.8, "paper, no bow".into()),
-            Ref::H(-61.3, "paper, with bow".into()),
+            Ref::H(-pp::MAX_PITCH_WITHOUT_BOW_DEG, "paper, no bow".into()),
+            Ref::H(-pp::MAX_PITCH_WITH_BOW_DEG, "paper, with bow".into()),
         ],
     )?;
     plot::chart(
@@ -417,8 +426,8 @@ pub fn write_glide(dir: &Path, g: &GlideStudy) -> Result<Figs> {
                 .collect(),
         )],
         &[
-            Ref::H(-43.8, "paper, no bow".into()),
-            Ref::H(-61.3, "paper, with bow".into()),
+            Ref::H(-pp::MAX_PITCH_WITHOUT_BOW_DEG, "paper, no bow".into()),
+            Ref::H(-pp::MAX_PITCH_WITH_BOW_DEG, "paper, with bow".into()),
         ],
     )?;
     Ok(vec![
@@ -600,8 +609,8 @@ pub fn write_depth(dir: &Path, r: &DepthHoldResult, duration: f64) -> Result<Fig
             r.samples.iter().map(|s| (s.t_s, s.depth_m - d0)).collect(),
         )],
         &[
-            Ref::H(0.1, "paper's band".into()),
-            Ref::H(-0.1, String::new()),
+            Ref::H(pp::DEPTH_BAND_M, "paper's band".into()),
+            Ref::H(-pp::DEPTH_BAND_M, String::new()),
         ],
     )?;
     figs.push((
@@ -637,7 +646,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 return print_json(&json!({
                     "turning_radius_m": r.turning_radius_m,
                     "turning_radius_body_lengths": r.turning_radius_body_lengths,
-                    "turn": r, "paper_radius_m_at_minus30deg": 3.616, "body_length_m": v.hull.length,
+                    "turn": r, "paper_radius_m_at_minus30deg": pp::TURN_RADIUS_M, "body_length_m": v.hull.length,
                 }));
             }
             out!(
@@ -656,7 +665,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                     "bow_ratio": sw.ratio.iter().map(|(k, r)| json!({"bow_ratio": k, "turn": r})).collect::<Vec<_>>(),
                     "inverse_radius_vs_beta_fit": sw.inverse_fit, "radius_vs_beta_fit": sw.radius_fit,
                     "depth_held_at_minus30deg": sw.held,
-                    "paper": {"radius_m_at_minus30deg": 3.616, "radius_m_at_bow_ratio_quarter": 0.392},
+                    "paper": {"radius_m_at_minus30deg": pp::TURN_RADIUS_M, "radius_m_at_bow_ratio_quarter": pp::BOW_RATIO_RADIUS_M},
                 }));
             }
             for t in sweep_tables(&sw) {
@@ -689,7 +698,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                     "without_bow": st.plain, "with_bow": st.bow, "steady_dive_vs_alpha": st.curve,
                     "steepest_steady_pitch_without_bow_deg": st.curve.first().map(|p| p.dive.pitch_deg.abs()),
                     "steepest_steady_pitch_with_bow_deg": steepest,
-                    "paper_max_pitch_deg": {"without_bow": 43.8, "with_bow": 61.3},
+                    "paper_max_pitch_deg": {"without_bow": pp::MAX_PITCH_WITHOUT_BOW_DEG, "with_bow": pp::MAX_PITCH_WITH_BOW_DEG},
                 }));
             }
             for t in glide_tables(&st) {
@@ -715,7 +724,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 return print_json(&json!({
                     "duration_s": d.duration, "dt_s": d.dt, "depth_m": d.depth,
                     "max_depth_error_m": r.max_depth_error_m, "depth_hold": r,
-                    "paper_band_m": 0.1,
+                    "paper_band_m": pp::DEPTH_BAND_M,
                 }));
             }
             out!("{}", depth_table(&r, d.duration).render());

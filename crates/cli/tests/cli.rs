@@ -631,3 +631,33 @@ fn vehicle_bad_input_exits_2() {
         &["bow_ratio"],
     );
 }
+
+/// The paper's turning numbers with their stated tolerances
+/// (docs/VALIDATION.md rows 31, 31a, 34): the radius at beta = -30 deg and
+/// 0.5 m/s within 15 % of 3.616 m (the model is not tuned to it; a 3D
+/// vehicle against a 2D CFD), 1/R linear in beta (R^2 > 0.99), depth held
+/// within the paper's 0.1 m band over 1200 s.
+#[test]
+fn vehicle_reproduces_the_papers_turning_radius_and_depth_band() {
+    let s = json(&["vehicle", "sweep", "--dt", "0.05", "--duration", "240", "--json"]);
+    let r30 = s["beta"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["beta_deg"].as_f64().unwrap().round() == -30.0)
+        .map(|t| num(t, "turning_radius_m"))
+        .unwrap();
+    assert!((r30 - 3.616).abs() < 0.15 * 3.616, "{r30}");
+    assert!(num(&s["inverse_radius_vs_beta_fit"], "r2") > 0.99);
+    // Bigger bows turn tighter (Fig 12b's trend; its 0.392 m is not reproduced).
+    let ratio: Vec<f64> = s["bow_ratio"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| num(&t["turn"], "turning_radius_m"))
+        .collect();
+    assert!(ratio.windows(2).all(|w| w[1] < w[0]), "{ratio:?}");
+    let d = json(&["vehicle", "depth-hold", "--dt", "0.05", "--json"]);
+    assert!(num(&d, "max_depth_error_m") < 0.1);
+    assert_eq!(num(&d, "duration_s"), 1200.0);
+}

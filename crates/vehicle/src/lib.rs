@@ -14,6 +14,7 @@
 //! | [`sim`] | the loop: controller, rate-limited actuators, log |
 //! | [`manoeuvre`] | turn, sawtooth glide, spiral, depth hold, sweeps, and their metrics |
 //! | [`steady`] | the steady-glide equilibrium of the same model |
+//! | [`paper`] | the paper's vehicle-level numbers (to compare with) |
 
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -22,6 +23,7 @@ pub mod envelope;
 pub mod integrate;
 pub mod manoeuvre;
 pub mod model;
+pub mod paper;
 pub mod params;
 pub mod sim;
 pub mod steady;
