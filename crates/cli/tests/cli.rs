@@ -639,7 +639,15 @@ fn vehicle_bad_input_exits_2() {
 /// within the paper's 0.1 m band over 1200 s.
 #[test]
 fn vehicle_reproduces_the_papers_turning_radius_and_depth_band() {
-    let s = json(&["vehicle", "sweep", "--dt", "0.05", "--duration", "240", "--json"]);
+    let s = json(&[
+        "vehicle",
+        "sweep",
+        "--dt",
+        "0.05",
+        "--duration",
+        "240",
+        "--json",
+    ]);
     let r30 = s["beta"]
         .as_array()
         .unwrap()

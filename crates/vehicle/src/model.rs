@@ -72,7 +72,7 @@ pub struct Frozen {
     bow: BowPose,
     r_g: Vector3<f64>,
     mass_matrix: Matrix6<f64>,
-    factor: nalgebra::Cholesky<f64, nalgebra::U6>,
+    factor: Factor6,
     net_weight: f64,
     thrust: f64,
 }
@@ -108,6 +108,64 @@ pub struct Vehicle {
     pub x_b: f64,
     inertia: Matrix3<f64>,
     added: Matrix6<f64>,
+}
+
+/// The Cholesky factor L (M = L L^T) of a 6 x 6 mass matrix, in plain
+/// arrays: nalgebra's generic triangular solves cost 70 ns a call here and
+/// a derivative needs one (this one: about 15 ns; `Vehicle::derivative` is
+/// called four times a step).
+#[derive(Clone, Copy, Debug)]
+struct Factor6 {
+    l: [[f64; 6]; 6],
+    inv_diag: [f64; 6],
+}
+
+impl Factor6 {
+    /// The factor, or `None` if `m` is not positive definite.
+    fn new(m: &Matrix6<f64>) -> Option<Self> {
+        let mut l = [[0.0; 6]; 6];
+        let mut inv_diag = [0.0; 6];
+        for j in 0..6 {
+            let mut d = m[(j, j)];
+            for k in 0..j {
+                d -= l[j][k] * l[j][k];
+            }
+            if !(d > 0.0 && d.is_finite()) {
+                return None;
+            }
+            let ljj = d.sqrt();
+            l[j][j] = ljj;
+            inv_diag[j] = 1.0 / ljj;
+            for i in j + 1..6 {
+                let mut v = m[(i, j)];
+                for k in 0..j {
+                    v -= l[i][k] * l[j][k];
+                }
+                l[i][j] = v * inv_diag[j];
+            }
+        }
+        Some(Factor6 { l, inv_diag })
+    }
+
+    /// x with M x = b.
+    fn solve(&self, b: &Vector6<f64>) -> [f64; 6] {
+        let mut y = [0.0; 6];
+        for i in 0..6 {
+            let mut v = b[i];
+            for k in 0..i {
+                v -= self.l[i][k] * y[k];
+            }
+            y[i] = v * self.inv_diag[i];
+        }
+        for i in (0..6).rev() {
+            let mut v = y[i];
+            for k in i + 1..6 {
+                v -= self.l[k][i] * y[k];
+            }
+            y[i] = v * self.inv_diag[i];
+        }
+        y
+    }
 }
 
 fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
@@ -229,7 +287,7 @@ impl Vehicle {
         let bow = BowPose::new(a.bow.attitude, a.bow.s);
         let r_g = self.centre_of_gravity(a, &bow);
         let mm = self.rigid_body_mass(&r_g) + self.added;
-        let chol = mm.cholesky().ok_or(VehicleError::MassMatrix)?;
+        let chol = Factor6::new(&mm).ok_or(VehicleError::MassMatrix)?;
         Ok(Frozen {
             bow,
             r_g,
@@ -287,6 +345,7 @@ impl Vehicle {
     pub fn derivative(&self, fr: &Frozen, x: &StateVec) -> StateVec {
         let (tau, c) = self.forces(fr, x);
         let acc = fr.factor.solve(&(tau - c));
+        let acc = [acc[0], acc[1], acc[2], acc[3], acc[4], acc[5]];
         let (qw, qx, qy, qz) = (x[3], x[4], x[5], x[6]);
         let n2 = qw * qw + qx * qx + qy * qy + qz * qz;
         let (u, v, w) = (x[7], x[8], x[9]);
@@ -362,4 +421,32 @@ pub fn euler(x: &StateVec) -> [f64; 3] {
         (2.0 * (w * b - c * a)).clamp(-1.0, 1.0).asin(),
         (2.0 * (w * c + a * b)).atan2(1.0 - 2.0 * (b * b + c * c)),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn factor_solves_like_nalgebra_and_refuses_indefinite_matrices() {
+        let v = Vehicle::new(HullParams::default(), 1025.0, VehicleParams::default()).unwrap();
+        let act = Actuators {
+            bow: BowCommand::new(0.2, -0.3, 0.005),
+            movable: 0.03,
+            ..Actuators::default()
+        };
+        let fr = v.frozen(&act).unwrap();
+        let m = fr.mass_matrix();
+        let b = Vector6::new(1.0, -2.0, 0.5, 0.1, -0.3, 0.7);
+        let want = m.cholesky().unwrap().solve(&b);
+        let got = Factor6::new(&m).unwrap().solve(&b);
+        for k in 0..6 {
+            assert!((got[k] - want[k]).abs() < 1e-12 * want.amax(), "{k}");
+        }
+        let mut bad = m;
+        bad[(4, 4)] = -1.0;
+        assert!(Factor6::new(&bad).is_none());
+        bad[(4, 4)] = f64::NAN;
+        assert!(Factor6::new(&bad).is_none());
+    }
 }

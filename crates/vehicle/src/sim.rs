@@ -140,16 +140,15 @@ impl<'a> Sim<'a> {
 
     /// One step with the actuators as they are.
     pub fn step(&mut self) -> Result<(), VehicleError> {
-        // The mass matrix's inverse is recomputed only when an actuator moved.
-        let fr = match self.cache {
-            Some((a, fr)) if a == self.act => fr,
-            _ => {
-                let fr = self.vehicle.frozen(&self.act)?;
-                self.cache = Some((self.act, fr));
-                fr
-            }
+        // The mass matrix is refactored only when an actuator moved (and the
+        // held values are borrowed, not copied: they are 1 kB).
+        if !matches!(&self.cache, Some((a, _)) if *a == self.act) {
+            self.cache = Some((self.act, self.vehicle.frozen(&self.act)?));
+        }
+        let Some((_, fr)) = &self.cache else {
+            return Err(VehicleError::MassMatrix);
         };
-        let x = rk4_step(self.vehicle, &fr, &self.x, self.dt);
+        let x = rk4_step(self.vehicle, fr, &self.x, self.dt);
         self.t += self.dt;
         if !x.iter().all(|v| v.is_finite()) {
             return Err(VehicleError::Diverged { t_s: self.t });
