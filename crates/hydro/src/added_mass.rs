@@ -24,8 +24,10 @@ pub enum AddedMassError {
     NotPositiveDefinite,
 }
 
-/// Gauss-Legendre-free trapezoid integral over [a, b] with n panels.
-fn integrate<F: Fn(f64) -> f64>(f: F, a: f64, b: f64, n: usize) -> f64 {
+/// The trapezoid rule over [a, b] with n panels (the hull's profiles have
+/// kinks at the bow's base and the tail's start, where higher-order rules
+/// gain nothing; n is chosen per integral).
+pub fn integrate<F: Fn(f64) -> f64>(f: F, a: f64, b: f64, n: usize) -> f64 {
     let h = (b - a) / n as f64;
     let mut s = 0.5 * (f(a) + f(b));
     for k in 1..n {

@@ -38,7 +38,7 @@
 //! turns it further into the flow (Fossen 2011, Sect. 6.3.1; Newman 1977,
 //! Sect. 4.15), so the sign is now the destabilising one.
 
-use crate::added_mass::added_mass;
+use crate::added_mass::{added_mass, integrate};
 use crate::hull::HullParams;
 use crate::mesh::bow_rotation_body;
 use hugmb_mechanism::Attitude;
@@ -184,15 +184,6 @@ pub struct SlenderBodyModel {
     bow_planform_x: f64,
 }
 
-fn trap<F: Fn(f64) -> f64>(f: F, a: f64, b: f64, n: usize) -> f64 {
-    let h = (b - a) / n as f64;
-    let mut s = 0.5 * (f(a) + f(b));
-    for k in 1..n {
-        s += f(a + h * k as f64);
-    }
-    s * h
-}
-
 fn helmbold(ar: f64) -> f64 {
     2.0 * std::f64::consts::PI * ar / (2.0 + (ar * ar + 4.0).sqrt())
 }
@@ -207,7 +198,7 @@ impl SlenderBodyModel {
         let a = p.bow_length();
         // Wetted area of the body of revolution (slope term included).
         let h = 1e-5;
-        let wetted = trap(
+        let wetted = integrate(
             |x| {
                 2.0 * std::f64::consts::PI
                     * p.radius(x)
@@ -219,11 +210,11 @@ impl SlenderBodyModel {
             n,
         );
         let (r, b) = (0.5 * p.diameter, 0.5 * p.wing_span);
-        let wing_area = 2.0 * trap(|y| p.chord(y), r, b, 400);
+        let wing_area = 2.0 * integrate(|y| p.chord(y), r, b, 400);
         let ar = (2.0 * (b - r)).powi(2) / wing_area;
         let wing_cla = helmbold(ar);
         // Each panel at its area centroid, on the quarter-chord line.
-        let y_c = trap(|y| p.chord(y) * y, r, b, 400) / (0.5 * wing_area);
+        let y_c = integrate(|y| p.chord(y) * y, r, b, 400) / (0.5 * wing_area);
         let wing_x = -p.wing_position - 0.25 * p.wing_root_chord - x_ref;
         let panel = |side: f64| Surface {
             area: 0.5 * wing_area,
@@ -250,9 +241,10 @@ impl SlenderBodyModel {
         let mut strip_area = [0.0; STRIPS];
         for k in 0..STRIPS {
             let (x0, x1) = (k as f64 * dx, (k + 1) as f64 * dx);
-            strip_area[k] = trap(|x| 2.0 * p.radius(x), x0, x1, 40);
-            strip_x[k] =
-                -trap(|x| 2.0 * p.radius(x) * x, x0, x1, 40) / strip_area[k].max(1e-15) - x_ref;
+            strip_area[k] = integrate(|x| 2.0 * p.radius(x), x0, x1, 40);
+            strip_x[k] = -integrate(|x| 2.0 * p.radius(x) * x, x0, x1, 40)
+                / strip_area[k].max(1e-15)
+                - x_ref;
         }
         let base = std::f64::consts::PI * p.radius(a).powi(2);
         // Centre of the potential normal force on the bow: centroid of dA/dx.
@@ -260,9 +252,10 @@ impl SlenderBodyModel {
             let (r1, r0) = (p.radius((x + h).min(a)), p.radius((x - h).max(0.0)));
             std::f64::consts::PI * (r1 * r1 - r0 * r0) / (2.0 * h)
         };
-        let bow_cp = -trap(|x| da(x) * x, 0.0, a, n) / trap(da, 0.0, a, n).max(1e-12);
-        let bow_planform = trap(|x| 2.0 * p.radius(x), 0.0, a, n);
-        let bow_planform_x = -trap(|x| 2.0 * p.radius(x) * x, 0.0, a, n) / bow_planform.max(1e-12);
+        let bow_cp = -integrate(|x| da(x) * x, 0.0, a, n) / integrate(da, 0.0, a, n).max(1e-12);
+        let bow_planform = integrate(|x| 2.0 * p.radius(x), 0.0, a, n);
+        let bow_planform_x =
+            -integrate(|x| 2.0 * p.radius(x) * x, 0.0, a, n) / bow_planform.max(1e-12);
         let fr = p.diameter / p.length;
         let form = 1.0 + 1.5 * fr.powf(1.5) + 7.0 * fr.powi(3);
         let fin_area = if p.fin_height > 0.0 {

@@ -35,6 +35,7 @@
 
 use crate::envelope::BowCommand;
 use crate::params::{VehicleError, VehicleParams};
+use hugmb_hydro::added_mass::integrate;
 use hugmb_hydro::{BowPose, Flow, HullParams, SlenderBodyModel, volume};
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
@@ -172,15 +173,6 @@ fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -a[2], a[1], a[2], 0.0, -a[0], -a[1], a[0], 0.0)
 }
 
-fn trap<F: Fn(f64) -> f64>(f: F, a: f64, b: f64, n: usize) -> f64 {
-    let h = (b - a) / n as f64;
-    let mut s = 0.5 * (f(a) + f(b));
-    for k in 1..n {
-        s += f(a + h * k as f64);
-    }
-    s * h
-}
-
 impl Vehicle {
     /// Builds the vehicle from a hull (validated here), water density and
     /// parameters (validated here).
@@ -212,14 +204,14 @@ impl Vehicle {
         let l = hull.length;
         let n = 2000;
         let area = |xi: f64| std::f64::consts::PI * hull.radius(xi).powi(2);
-        let body = trap(area, 0.0, l, n);
-        let xi_b = trap(|xi| area(xi) * xi, 0.0, l, n) / body;
+        let body = integrate(area, 0.0, l, n);
+        let xi_b = integrate(|xi| area(xi) * xi, 0.0, l, n) / body;
         let x_b = -xi_b;
         // Inertia of a uniform solid of the hull's shape, scaled to the mass.
         let dens = mass / body;
-        let ixx = dens * trap(|xi| 0.5 * area(xi) * hull.radius(xi).powi(2), 0.0, l, n);
+        let ixx = dens * integrate(|xi| 0.5 * area(xi) * hull.radius(xi).powi(2), 0.0, l, n);
         let iyy = dens
-            * trap(
+            * integrate(
                 |xi| area(xi) * (0.25 * hull.radius(xi).powi(2) + (xi - xi_b).powi(2)),
                 0.0,
                 l,
