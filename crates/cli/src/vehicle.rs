@@ -18,6 +18,7 @@ use hugmb_vehicle::manoeuvre::{
 };
 use hugmb_vehicle::paper as pp;
 use hugmb_vehicle::{BowEnvelope, Sample, Vehicle};
+use rayon::prelude::*;
 use serde_json::json;
 use std::path::Path;
 
@@ -81,19 +82,23 @@ pub fn sweep(design: &Design, duration: f64, dt: f64) -> Result<Sweep> {
             ..spec(-30.0, 0.5)
         },
     )?;
+    // The turns are independent: one per core (rayon keeps the order).
     let beta = BETAS
-        .iter()
+        .par_iter()
         .map(|b| turn(&v, Some(&env), &spec(*b, 0.5)))
         .collect::<std::result::Result<Vec<_>, _>>()?;
     let speed = SPEEDS
-        .iter()
+        .par_iter()
         .map(|s| turn(&v, Some(&env), &spec(-30.0, *s)))
         .collect::<std::result::Result<Vec<_>, _>>()?;
-    let mut ratio = Vec::new();
-    for r in RATIOS {
-        let vr = with_bow_ratio(design, r)?;
-        ratio.push((r, turn(&vr, Some(&env), &spec(-30.0, 0.5))?));
-    }
+    let vehicles = RATIOS
+        .iter()
+        .map(|r| with_bow_ratio(design, *r).map(|v| (*r, v)))
+        .collect::<Result<Vec<_>>>()?;
+    let ratio = vehicles
+        .par_iter()
+        .map(|(r, vr)| turn(vr, Some(&env), &spec(-30.0, 0.5)).map(|t| (*r, t)))
+        .collect::<std::result::Result<Vec<_>, _>>()?;
     let b: Vec<f64> = beta.iter().map(|t| t.beta_deg).collect();
     let inv: Vec<f64> = beta.iter().map(|t| 1.0 / t.turning_radius_m).collect();
     let rad: Vec<f64> = beta.iter().map(|t| t.turning_radius_m).collect();

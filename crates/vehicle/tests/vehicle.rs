@@ -362,6 +362,44 @@ fn the_bows_alpha_holds_depth_while_beta_turns() {
     assert!((held.turning_radius_m - free.turning_radius_m).abs() < 0.1 * free.turning_radius_m);
 }
 
+/// Two runs with the same inputs are identical to the last bit (the sensor
+/// noise is seeded); another seed gives another run.
+#[test]
+fn runs_are_deterministic() {
+    let v = vehicle();
+    let spec = DepthHoldSpec {
+        duration: 60.0,
+        dt: 0.05,
+        ..DepthHoldSpec::default()
+    };
+    let (a, b) = (
+        depth_hold(&v, None, &spec).unwrap(),
+        depth_hold(&v, None, &spec).unwrap(),
+    );
+    assert_eq!(a.samples, b.samples);
+    let c = depth_hold(&v, None, &DepthHoldSpec { seed: 7, ..spec }).unwrap();
+    assert_ne!(a.samples, c.samples);
+}
+
+#[test]
+fn spiral_descends_on_a_circle() {
+    let v = vehicle();
+    let r = spiral(
+        &v,
+        None,
+        &SpiralSpec {
+            duration: 300.0,
+            dt: 0.05,
+            ..SpiralSpec::default()
+        },
+    )
+    .unwrap();
+    assert!(r.descent_rate_m_s > 0.1, "{}", r.descent_rate_m_s);
+    assert!(r.radius_m > 0.5 && r.radius_m < 20.0, "{}", r.radius_m);
+    // beta < 0 turns to starboard: yaw rate > 0.
+    assert!(r.yaw_rate_deg_s > 0.0 && r.pitch_deg < 0.0);
+}
+
 #[test]
 fn circle_fit_recovers_a_circle() {
     let pts: Vec<(f64, f64)> = (0..50)
