@@ -205,6 +205,9 @@ pub struct DepthHoldArgs {
     /// Depth sensor noise (standard deviation), m.
     #[arg(long, default_value = "0.01", value_parser = depth_m)]
     pub noise: f64,
+    /// Run a grid of mistrims (0 to 0.2 kg) and sensor noises (0 to 3 cm) instead: how far the 0.1 m band holds.
+    #[arg(long)]
+    pub margin: bool,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,

@@ -583,6 +583,9 @@ fn vehicle_section(
     figs.extend(ve::write_spiral(dir, &sp)?);
     let dh = ve::run_depth_hold(design, 1200.0, 0.02, 10.0, 0.05, 0.01)?;
     figs.extend(ve::write_depth(dir, &dh, 1200.0)?);
+    let margin = ve::depth_margin(design, 1200.0, 0.02)?;
+    let tm = ve::margin_table(&margin, 1200.0);
+    tm.write_csv(&dir.join("vehicle_depth_hold_margin.csv"))?;
     let [t1, t2, t3] = ve::sweep_tables(&sw);
     let [g1, g2] = ve::glide_tables(&gl);
     let steepest = gl
@@ -602,6 +605,7 @@ fn vehicle_section(
             g2,
             ve::spiral_summary(&sp),
             ve::depth_summary(&dh, 1200.0),
+            tm,
         ],
         figures: figs,
     });

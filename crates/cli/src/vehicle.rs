@@ -575,6 +575,57 @@ pub fn run_depth_hold(
     )?)
 }
 
+/// The mistrims (kg) and depth-sensor noises (m) of the depth-hold margin.
+pub const MARGIN_TRIMS_KG: [f64; 4] = [0.0, 0.05, 0.1, 0.2];
+/// The sensor noises of the margin, m.
+pub const MARGIN_NOISES_M: [f64; 3] = [0.0, 0.01, 0.03];
+
+/// One case of the depth-hold margin: (mistrim kg, noise m, result).
+pub type MarginCase = (f64, f64, DepthHoldResult);
+
+/// Depth hold over a grid of mistrims and sensor noises (in parallel): how
+/// far the 0.1 m band holds.
+pub fn depth_margin(design: &Design, duration: f64, dt: f64) -> Result<Vec<MarginCase>> {
+    let cases: Vec<(f64, f64)> = MARGIN_TRIMS_KG
+        .iter()
+        .flat_map(|t| MARGIN_NOISES_M.iter().map(move |n| (*t, *n)))
+        .collect();
+    cases
+        .par_iter()
+        .map(|&(t, n)| run_depth_hold(design, duration, dt, 10.0, t, n).map(|r| (t, n, r)))
+        .collect()
+}
+
+/// The margin's table.
+pub fn margin_table(cases: &[MarginCase], duration: f64) -> Table {
+    let mut t = Table::new(
+        &format!(
+            "Depth hold over {duration} s against mistrim and depth-sensor noise (the paper's band: 0.1 m)"
+        ),
+        &[
+            "trim_error_kg",
+            "depth_noise_m",
+            "max_depth_error_m",
+            "max_after_60s_m",
+            "rms_depth_error_m",
+            "max_bow_alpha_deg",
+            "within_0.1_m",
+        ],
+    );
+    for (trim, noise, r) in cases {
+        t.row([
+            f(*trim, 3),
+            f(*noise, 3),
+            f(r.max_depth_error_m, 4),
+            f(r.max_depth_error_after_60s_m, 4),
+            f(r.rms_depth_error_m, 4),
+            f(r.max_bow_alpha_deg, 2),
+            (r.max_depth_error_m <= pp::DEPTH_BAND_M).to_string(),
+        ]);
+    }
+    t
+}
+
 /// The spiral run of a design.
 pub fn run_spiral(
     design: &Design,
@@ -719,6 +770,26 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 return print_json(&json!({ "spiral": r }));
             }
             out!("{}", spiral_table(&r).render());
+        }
+        VehicleCommand::DepthHold(d) if d.margin => {
+            let cases = depth_margin(design, d.duration, d.dt)?;
+            let t = margin_table(&cases, d.duration);
+            if let Some(dir) = &d.out {
+                ensure_dir(dir)?;
+                t.write_csv(&dir.join("vehicle_depth_hold_margin.csv"))?;
+            }
+            if d.json {
+                return print_json(&json!({
+                    "duration_s": d.duration, "dt_s": d.dt,
+                    "cases": cases.iter().map(|(t, n, r)| json!({
+                        "trim_error_kg": t, "depth_noise_m": n, "max_depth_error_m": r.max_depth_error_m,
+                        "max_depth_error_after_60s_m": r.max_depth_error_after_60s_m,
+                        "rms_depth_error_m": r.rms_depth_error_m,
+                    })).collect::<Vec<_>>(),
+                    "paper_band_m": pp::DEPTH_BAND_M,
+                }));
+            }
+            out!("{}", t.render());
         }
         VehicleCommand::DepthHold(d) => {
             let r = run_depth_hold(design, d.duration, d.dt, d.depth, d.trim_error, d.noise)?;

@@ -552,6 +552,27 @@ fn vehicle_turn_and_depth_hold_json_have_the_issue_keys() {
     let e = num(&d, "max_depth_error_m");
     assert!((0.0..0.5).contains(&e), "{e}");
     assert_eq!(num(&d, "duration_s"), 120.0);
+    let m = json(&[
+        "vehicle",
+        "depth-hold",
+        "--margin",
+        "--duration",
+        "60",
+        "--dt",
+        "0.1",
+        "--json",
+    ]);
+    let cases = m["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 12);
+    // More mistrim, more error (at the same noise).
+    let at = |t: f64| {
+        cases
+            .iter()
+            .find(|c| c["trim_error_kg"] == t && c["depth_noise_m"] == 0.0)
+            .map(|c| num(c, "max_depth_error_m"))
+            .unwrap()
+    };
+    assert!(at(0.2) > at(0.05));
 }
 
 #[test]

@@ -400,6 +400,39 @@ fn spiral_descends_on_a_circle() {
     assert!(r.yaw_rate_deg_s > 0.0 && r.pitch_deg < 0.0);
 }
 
+/// The vehicle is mirror-symmetric port to starboard: a bow turned to port
+/// turns it to port on the same circle, with the roll, sideslip and yaw
+/// rate mirrored (a guard on the frame conventions: beta > 0 is the bow to
+/// port, body y to starboard).
+#[test]
+fn port_and_starboard_turns_mirror() {
+    let v = vehicle();
+    let spec = TurnSpec {
+        beta: -20f64.to_radians(),
+        duration: 150.0,
+        dt: 0.05,
+        ..TurnSpec::default()
+    };
+    let stbd = turn(&v, None, &spec).unwrap();
+    let port = turn(
+        &v,
+        None,
+        &TurnSpec {
+            beta: 20f64.to_radians(),
+            ..spec
+        },
+    )
+    .unwrap();
+    assert!(stbd.yaw_rate_deg_s > 0.0 && port.yaw_rate_deg_s < 0.0);
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-9 * (1.0 + a.abs());
+    assert!(close(stbd.turning_radius_m, port.turning_radius_m));
+    assert!(close(stbd.yaw_rate_deg_s, -port.yaw_rate_deg_s));
+    assert!(close(stbd.roll_deg, -port.roll_deg));
+    assert!(close(stbd.depth_change_m, port.depth_change_m));
+    // The turn to starboard banks to starboard (roll > 0).
+    assert!(stbd.roll_deg > 0.0);
+}
+
 #[test]
 fn circle_fit_recovers_a_circle() {
     let pts: Vec<(f64, f64)> = (0..50)
