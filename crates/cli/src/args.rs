@@ -96,9 +96,14 @@ pub fn dt_s(s: &str) -> Result<f64, String> {
     Ok(v)
 }
 
-/// A depth in metres, in [0, 1000].
+/// A depth in metres, in [1, 1000] (no free surface in the model).
 pub fn depth_m(s: &str) -> Result<f64, String> {
-    finite(s, 0.0, 1000.0, "metres")
+    finite(s, 1.0, 1000.0, "metres")
+}
+
+/// A sensor noise in metres, in [0, 1].
+pub fn noise_m(s: &str) -> Result<f64, String> {
+    finite(s, 0.0, 1.0, "metres")
 }
 
 /// `vehicle turn` arguments.
@@ -203,7 +208,7 @@ pub struct DepthHoldArgs {
     #[arg(long, default_value = "0.05", allow_hyphen_values = true, value_parser = load_nm)]
     pub trim_error: f64,
     /// Depth sensor noise (standard deviation), m.
-    #[arg(long, default_value = "0.01", value_parser = depth_m)]
+    #[arg(long, default_value = "0.01", value_parser = noise_m)]
     pub noise: f64,
     /// Run a grid of mistrims (0 to 0.2 kg) and sensor noises (0 to 3 cm) instead: how far the 0.1 m band holds.
     #[arg(long)]

@@ -627,6 +627,10 @@ fn vehicle_bad_input_exits_2() {
         &["vehicle", "depth-hold", "--trim-error", "3"],
         &["trim_error_kg"],
     );
+    fails(
+        &["vehicle", "depth-hold", "--depth", "0.5"],
+        &["--depth", "[1, 1000]"],
+    );
     let dir = tempfile::tempdir().unwrap();
     let proto = hugmb_design::PROTOTYPE_TOML;
     let bad = dir.path().join("v.toml");

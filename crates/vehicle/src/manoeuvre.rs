@@ -147,6 +147,10 @@ pub fn fit_line(x: &[f64], y: &[f64]) -> Option<LineFit> {
     })
 }
 
+/// The shallowest depth a manoeuvre may use, m: the model is a deep-water
+/// one (no free surface, no waves), which a 0.2 m hull 1 m down nearly is.
+pub const MIN_DEPTH_M: f64 = 1.0;
+
 fn check_run(duration: f64, dt: f64) -> Result<(), VehicleError> {
     if !(duration > 0.0 && duration.is_finite() && duration <= 1e5) {
         return Err(VehicleError::Field {
@@ -437,11 +441,18 @@ pub fn glide(
             allowed: "[0, 1]",
         });
     }
-    if !(spec.top_m >= 0.0 && spec.bottom_m > spec.top_m + 1.0 && spec.bottom_m < 1e4) {
+    if !(spec.top_m >= MIN_DEPTH_M && spec.top_m < 1e4) {
+        return Err(VehicleError::Field {
+            field: "top_m",
+            value: spec.top_m,
+            allowed: "at least 1 m deep (the model has no free surface)",
+        });
+    }
+    if !(spec.bottom_m > spec.top_m + 1.0 && spec.bottom_m < 1e4) {
         return Err(VehicleError::Field {
             field: "bottom_m",
             value: spec.bottom_m,
-            allowed: "at least 1 m below the top depth (>= 0 m)",
+            allowed: "at least 1 m below the top depth",
         });
     }
     if !(1..=50).contains(&spec.cycles) {
@@ -769,6 +780,13 @@ pub fn depth_hold(
 ) -> Result<DepthHoldResult, VehicleError> {
     check_run(spec.duration, spec.dt)?;
     check_speed(spec.speed)?;
+    if !(spec.depth_m >= MIN_DEPTH_M && spec.depth_m <= 1e4) {
+        return Err(VehicleError::Field {
+            field: "depth_m",
+            value: spec.depth_m,
+            allowed: "1 m to 10 km (the model has no free surface)",
+        });
+    }
     if !(spec.trim_error_kg.abs() <= 0.5 * v.rho * v.params.buoyancy_max.max(1e-3)) {
         return Err(VehicleError::Field {
             field: "trim_error_kg",
