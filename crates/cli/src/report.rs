@@ -603,6 +603,7 @@ fn vehicle_section(
             t3,
             g1,
             g2,
+            ve::sensitivity_table(&gl),
             ve::spiral_summary(&sp),
             ve::depth_summary(&dh, 1200.0),
             tm,

@@ -312,7 +312,12 @@ pub struct GlideStudy {
     pub bow: GlideResult,
     /// Steady dive against alpha.
     pub curve: Vec<GlidePoint>,
+    /// How the assumed ballast arm BG changes it: (BG m, the curve).
+    pub sensitivity: Vec<(f64, Vec<GlidePoint>)>,
 }
+
+/// The ballast arms (BG, m) of the glide's sensitivity study.
+pub const SENSITIVITY_BG_M: [f64; 4] = [0.005, 0.01, 0.02, 0.04];
 
 /// Runs the glide study.
 pub fn glide_study(design: &Design, bow_alpha_deg: f64, dt: f64) -> Result<GlideStudy> {
@@ -331,7 +336,55 @@ pub fn glide_study(design: &Design, bow_alpha_deg: f64, dt: f64) -> Result<Glide
         },
     )?;
     let curve = glide_curve(&v, Some(&env), 30f64.to_radians(), 0.5f64.to_radians())?;
-    Ok(GlideStudy { plain, bow, curve })
+    let mut sensitivity = Vec::new();
+    for bg in SENSITIVITY_BG_M {
+        let mut section = design.file.vehicle;
+        section.ballast_bg_m = bg;
+        let vb = hugmb_design::vehicle::vehicle(&design.file.hull, &section)?;
+        sensitivity.push((
+            bg,
+            glide_curve(&vb, Some(&env), 30f64.to_radians(), 0.5f64.to_radians())?,
+        ));
+    }
+    Ok(GlideStudy {
+        plain,
+        bow,
+        curve,
+        sensitivity,
+    })
+}
+
+/// The glide's sensitivity to the assumed ballast arm BG: the steady dive
+/// without the bow, at alpha = 3 deg, and the alpha that takes it past
+/// 85 deg.
+pub fn sensitivity_table(g: &GlideStudy) -> Table {
+    let mut t = Table::new(
+        "Steady dive against the assumed ballast arm BG (the paper gives none): without the bow, with alpha = 3 deg, and the alpha that makes it near-vertical",
+        &[
+            "ballast_bg_mm",
+            "pitch_no_bow_deg",
+            "pitch_at_alpha_3deg",
+            "steepest_pitch_deg",
+            "alpha_at_steepest_deg",
+        ],
+    );
+    for (bg, curve) in &g.sensitivity {
+        let at = |a: f64| {
+            curve
+                .iter()
+                .find(|p| (p.bow_alpha_deg - a).abs() < 1e-9)
+                .map(|p| p.dive.pitch_deg)
+        };
+        let last = curve.last();
+        t.row([
+            f(bg * 1e3, 1),
+            crate::output::fo(at(0.0), 2),
+            crate::output::fo(at(3.0), 2),
+            crate::output::fo(last.map(|p| p.dive.pitch_deg), 2),
+            crate::output::fo(last.map(|p| p.bow_alpha_deg), 1),
+        ]);
+    }
+    t
 }
 
 /// The glide tables.
@@ -387,6 +440,7 @@ pub fn glide_tables(g: &GlideStudy) -> [Table; 2] {
 pub fn write_glide(dir: &Path, g: &GlideStudy) -> Result<Figs> {
     ensure_dir(dir)?;
     let [t, c] = glide_tables(g);
+    sensitivity_table(g).write_csv(&dir.join("vehicle_glide_bg_sensitivity.csv"))?;
     t.write_csv(&dir.join("vehicle_glide_legs.csv"))?;
     c.write_csv(&dir.join("vehicle_glide_pitch_vs_alpha.csv"))?;
     samples_csv(&dir.join("vehicle_glide_plain.csv"), &g.plain.samples)?;
@@ -752,6 +806,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             if g.json {
                 return print_json(&json!({
                     "without_bow": st.plain, "with_bow": st.bow, "steady_dive_vs_alpha": st.curve,
+                    "ballast_bg_sensitivity": st.sensitivity.iter().map(|(bg, c)| json!({"ballast_bg_m": bg, "steady_dive_vs_alpha": c})).collect::<Vec<_>>(),
                     "steepest_steady_pitch_without_bow_deg": st.curve.first().map(|p| p.dive.pitch_deg.abs()),
                     "steepest_steady_pitch_with_bow_deg": steepest,
                     "paper_max_pitch_deg": {"without_bow": pp::MAX_PITCH_WITHOUT_BOW_DEG, "with_bow": pp::MAX_PITCH_WITH_BOW_DEG},
@@ -760,6 +815,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             for t in glide_tables(&st) {
                 outln!("{}", t.render());
             }
+            outln!("{}", sensitivity_table(&st).render());
         }
         VehicleCommand::Spiral(s) => {
             let r = run_spiral(design, s.alpha, s.beta, s.duration, s.dt)?;

@@ -858,8 +858,9 @@ pub struct GlidePoint {
 /// The steady dive (buoyancy engine and movable mass at their dive limits)
 /// as the bow's alpha grows from 0 by `step` up to `max_alpha` (rad),
 /// followed by continuation; stops where no wings-level glide with pitch
-/// under 88.8 deg exists (the vehicle goes vertical). Each alpha is checked
-/// against the mechanism's reach.
+/// under 88.8 deg exists (the vehicle goes vertical) or where the
+/// mechanism's reach ends (each alpha uses the stroke nearest 0 that
+/// reaches it).
 pub fn glide_curve(
     v: &Vehicle,
     env: Option<&BowEnvelope>,
@@ -875,7 +876,7 @@ pub fn glide_curve(
     }
     let spec = GlideSpec::default();
     let mut out: Vec<GlidePoint> = Vec::new();
-    let n = (max_alpha / step).floor() as usize;
+    let n = (max_alpha / step + 1e-9).floor() as usize;
     for k in 0..=n {
         let alpha = k as f64 * step;
         let mut act = glide_settings(
@@ -888,7 +889,11 @@ pub fn glide_curve(
         );
         act.thrust = 0.0;
         if let Some(e) = env {
-            act.bow = e.reach(act.bow.attitude)?;
+            // The curve ends where the mechanism's reach does.
+            match e.reach(act.bow.attitude) {
+                Ok(c) => act.bow = c,
+                Err(_) => break,
+            }
         }
         let g = match out.last() {
             Some(p) => crate::steady::steady_glide_near(v, &act, &p.dive),
