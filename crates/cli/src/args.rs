@@ -101,6 +101,21 @@ pub fn depth_m(s: &str) -> Result<f64, String> {
     finite(s, 1.0, 1000.0, "metres")
 }
 
+/// A current "N,E,D" in m/s, each finite and within +-3 m/s.
+pub fn current_m_s(s: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(format!(
+            "'{s}' is not a current (expected three numbers N,E,D in m/s, e.g. 0.2,0,0)"
+        ));
+    }
+    let mut c = [0.0; 3];
+    for (k, p) in parts.iter().enumerate() {
+        c[k] = finite(p, -3.0, 3.0, "m/s")?;
+    }
+    Ok(c)
+}
+
 /// A sensor noise in metres, in [0, 1].
 pub fn noise_m(s: &str) -> Result<f64, String> {
     finite(s, 0.0, 1.0, "metres")
@@ -127,6 +142,9 @@ pub struct TurnArgs {
     /// Time step, s.
     #[arg(long, default_value = "0.02", value_parser = dt_s)]
     pub dt: f64,
+    /// A constant current N,E,D, m/s (the water's velocity over ground).
+    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
+    pub current: [f64; 3],
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
@@ -161,6 +179,9 @@ pub struct GlideArgs {
     /// Time step, s.
     #[arg(long, default_value = "0.02", value_parser = dt_s)]
     pub dt: f64,
+    /// A constant current N,E,D, m/s (the water's velocity over ground).
+    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
+    pub current: [f64; 3],
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
@@ -184,6 +205,9 @@ pub struct SpiralArgs {
     /// Time step, s.
     #[arg(long, default_value = "0.02", value_parser = dt_s)]
     pub dt: f64,
+    /// A constant current N,E,D, m/s (the water's velocity over ground).
+    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
+    pub current: [f64; 3],
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
@@ -210,9 +234,12 @@ pub struct DepthHoldArgs {
     /// Depth sensor noise (standard deviation), m.
     #[arg(long, default_value = "0.01", value_parser = noise_m)]
     pub noise: f64,
-    /// Run a grid of mistrims (0 to 0.2 kg) and sensor noises (0 to 3 cm) instead: how far the 0.1 m band holds.
+    /// Run a grid of mistrims (0 to 0.2 kg), sensor noises (0 to 3 cm) and vertical currents (+-5 cm/s) instead: how far the 0.1 m band holds.
     #[arg(long)]
     pub margin: bool,
+    /// A constant current N,E,D, m/s (the water's velocity over ground).
+    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
+    pub current: [f64; 3],
     /// Print JSON.
     #[arg(long)]
     pub json: bool,

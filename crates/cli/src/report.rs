@@ -577,11 +577,11 @@ fn vehicle_section(
     use crate::vehicle as ve;
     let sw = ve::sweep(design, 300.0, 0.02)?;
     let mut figs = ve::write_sweep(dir, &sw)?;
-    let gl = ve::glide_study(design, 3.0, 0.02)?;
+    let gl = ve::glide_study(design, 3.0, 0.02, [0.0; 3])?;
     figs.extend(ve::write_glide(dir, &gl)?);
-    let sp = ve::run_spiral(design, 20.0, -20.0, 400.0, 0.02)?;
+    let sp = ve::run_spiral(design, 20.0, -20.0, 400.0, 0.02, [0.0; 3])?;
     figs.extend(ve::write_spiral(dir, &sp)?);
-    let dh = ve::run_depth_hold(design, 1200.0, 0.02, 10.0, 0.05, 0.01)?;
+    let dh = ve::run_depth_hold(design, 1200.0, 0.02, 10.0, 0.05, 0.01, [0.0; 3])?;
     figs.extend(ve::write_depth(dir, &dh, 1200.0)?);
     let margin = ve::depth_margin(design, 1200.0, 0.02)?;
     let tm = ve::margin_table(&margin, 1200.0);

@@ -320,10 +320,16 @@ pub struct GlideStudy {
 pub const SENSITIVITY_BG_M: [f64; 4] = [0.005, 0.01, 0.02, 0.04];
 
 /// Runs the glide study.
-pub fn glide_study(design: &Design, bow_alpha_deg: f64, dt: f64) -> Result<GlideStudy> {
+pub fn glide_study(
+    design: &Design,
+    bow_alpha_deg: f64,
+    dt: f64,
+    current: [f64; 3],
+) -> Result<GlideStudy> {
     let (v, env, _) = setup(design)?;
     let spec = GlideSpec {
         dt,
+        current,
         ..GlideSpec::default()
     };
     let plain = glide(&v, Some(&env), &spec)?;
@@ -612,6 +618,7 @@ pub fn run_depth_hold(
     depth: f64,
     trim_kg: f64,
     noise_m: f64,
+    current: [f64; 3],
 ) -> Result<DepthHoldResult> {
     let (v, env, ap) = setup(design)?;
     Ok(depth_hold(
@@ -624,6 +631,7 @@ pub fn run_depth_hold(
             trim_error_kg: trim_kg,
             depth_noise_m: noise_m,
             autopilot: ap,
+            current,
             ..DepthHoldSpec::default()
         },
     )?)
@@ -634,19 +642,30 @@ pub const MARGIN_TRIMS_KG: [f64; 4] = [0.0, 0.05, 0.1, 0.2];
 /// The sensor noises of the margin, m.
 pub const MARGIN_NOISES_M: [f64; 3] = [0.0, 0.01, 0.03];
 
-/// One case of the depth-hold margin: (mistrim kg, noise m, result).
-pub type MarginCase = (f64, f64, DepthHoldResult);
+/// The vertical currents (down, m/s) of the margin, at 50 g and 1 cm.
+pub const MARGIN_VERTICAL_CURRENTS_M_S: [f64; 4] = [-0.05, -0.02, 0.02, 0.05];
 
-/// Depth hold over a grid of mistrims and sensor noises (in parallel): how
-/// far the 0.1 m band holds.
+/// One case of the depth-hold margin: (mistrim kg, noise m, vertical
+/// current m/s, result).
+pub type MarginCase = (f64, f64, f64, DepthHoldResult);
+
+/// Depth hold over a grid of mistrims and sensor noises, then vertical
+/// currents (in parallel): how far the 0.1 m band holds.
 pub fn depth_margin(design: &Design, duration: f64, dt: f64) -> Result<Vec<MarginCase>> {
-    let cases: Vec<(f64, f64)> = MARGIN_TRIMS_KG
+    let mut cases: Vec<(f64, f64, f64)> = MARGIN_TRIMS_KG
         .iter()
-        .flat_map(|t| MARGIN_NOISES_M.iter().map(move |n| (*t, *n)))
+        .flat_map(|t| MARGIN_NOISES_M.iter().map(move |n| (*t, *n, 0.0)))
         .collect();
+    cases.extend(
+        MARGIN_VERTICAL_CURRENTS_M_S
+            .iter()
+            .map(|c| (0.05, 0.01, *c)),
+    );
     cases
         .par_iter()
-        .map(|&(t, n)| run_depth_hold(design, duration, dt, 10.0, t, n).map(|r| (t, n, r)))
+        .map(|&(t, n, c)| {
+            run_depth_hold(design, duration, dt, 10.0, t, n, [0.0, 0.0, c]).map(|r| (t, n, c, r))
+        })
         .collect()
 }
 
@@ -654,11 +673,12 @@ pub fn depth_margin(design: &Design, duration: f64, dt: f64) -> Result<Vec<Margi
 pub fn margin_table(cases: &[MarginCase], duration: f64) -> Table {
     let mut t = Table::new(
         &format!(
-            "Depth hold over {duration} s against mistrim and depth-sensor noise (the paper's band: 0.1 m)"
+            "Depth hold over {duration} s from rest against mistrim, depth-sensor noise and vertical current (the paper's band: 0.1 m)"
         ),
         &[
             "trim_error_kg",
             "depth_noise_m",
+            "current_down_m_s",
             "max_depth_error_m",
             "max_after_60s_m",
             "rms_depth_error_m",
@@ -666,10 +686,11 @@ pub fn margin_table(cases: &[MarginCase], duration: f64) -> Table {
             "within_0.1_m",
         ],
     );
-    for (trim, noise, r) in cases {
+    for (trim, noise, cur, r) in cases {
         t.row([
             f(*trim, 3),
             f(*noise, 3),
+            f(*cur, 3),
             f(r.max_depth_error_m, 4),
             f(r.max_depth_error_after_60s_m, 4),
             f(r.rms_depth_error_m, 4),
@@ -687,6 +708,7 @@ pub fn run_spiral(
     beta_deg: f64,
     duration: f64,
     dt: f64,
+    current: [f64; 3],
 ) -> Result<SpiralResult> {
     let (v, env, _) = setup(design)?;
     Ok(spiral(
@@ -697,6 +719,7 @@ pub fn run_spiral(
             beta: beta_deg.to_radians(),
             duration,
             dt,
+            current,
             ..SpiralSpec::default()
         },
     )?)
@@ -746,6 +769,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                     dt: t.dt,
                     hold_depth: t.hold_depth,
                     autopilot: ap,
+                    current: t.current,
                     ..TurnSpec::default()
                 },
             )?;
@@ -794,7 +818,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             }
         }
         VehicleCommand::Glide(g) => {
-            let st = glide_study(design, g.bow_alpha, g.dt)?;
+            let st = glide_study(design, g.bow_alpha, g.dt, g.current)?;
             if let Some(dir) = &g.out {
                 write_glide(dir, &st)?;
             }
@@ -818,7 +842,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             outln!("{}", sensitivity_table(&st).render());
         }
         VehicleCommand::Spiral(s) => {
-            let r = run_spiral(design, s.alpha, s.beta, s.duration, s.dt)?;
+            let r = run_spiral(design, s.alpha, s.beta, s.duration, s.dt, s.current)?;
             if let Some(dir) = &s.out {
                 write_run(dir, "vehicle_spiral", "Spiral", &r.samples)?;
             }
@@ -837,8 +861,9 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             if d.json {
                 return print_json(&json!({
                     "duration_s": d.duration, "dt_s": d.dt,
-                    "cases": cases.iter().map(|(t, n, r)| json!({
-                        "trim_error_kg": t, "depth_noise_m": n, "max_depth_error_m": r.max_depth_error_m,
+                    "cases": cases.iter().map(|(t, n, c, r)| json!({
+                        "trim_error_kg": t, "depth_noise_m": n, "current_down_m_s": c,
+                        "max_depth_error_m": r.max_depth_error_m,
                         "max_depth_error_after_60s_m": r.max_depth_error_after_60s_m,
                         "rms_depth_error_m": r.rms_depth_error_m,
                     })).collect::<Vec<_>>(),
@@ -848,7 +873,15 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             out!("{}", t.render());
         }
         VehicleCommand::DepthHold(d) => {
-            let r = run_depth_hold(design, d.duration, d.dt, d.depth, d.trim_error, d.noise)?;
+            let r = run_depth_hold(
+                design,
+                d.duration,
+                d.dt,
+                d.depth,
+                d.trim_error,
+                d.noise,
+                d.current,
+            )?;
             if let Some(dir) = &d.out {
                 write_depth(dir, &r, d.duration)?;
             }

@@ -563,12 +563,14 @@ fn vehicle_turn_and_depth_hold_json_have_the_issue_keys() {
         "--json",
     ]);
     let cases = m["cases"].as_array().unwrap();
-    assert_eq!(cases.len(), 12);
+    assert_eq!(cases.len(), 16);
     // More mistrim, more error (at the same noise).
     let at = |t: f64| {
         cases
             .iter()
-            .find(|c| c["trim_error_kg"] == t && c["depth_noise_m"] == 0.0)
+            .find(|c| {
+                c["trim_error_kg"] == t && c["depth_noise_m"] == 0.0 && c["current_down_m_s"] == 0.0
+            })
             .map(|c| num(c, "max_depth_error_m"))
             .unwrap()
     };

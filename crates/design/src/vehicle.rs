@@ -62,6 +62,8 @@ pub struct AutopilotSection {
     pub pitch_kd_s: f64,
     /// Largest bow alpha asked for, deg.
     pub max_bow_alpha_deg: f64,
+    /// Bandwidth of the depth observer, rad/s.
+    pub observer_bandwidth_rad_s: f64,
 }
 
 impl Default for VehicleSection {
@@ -99,6 +101,7 @@ impl Default for AutopilotSection {
             pitch_kp: a.pitch_kp,
             pitch_kd_s: a.pitch_kd,
             max_bow_alpha_deg: a.max_bow_alpha.to_degrees(),
+            observer_bandwidth_rad_s: a.observer_bandwidth,
         }
     }
 }
@@ -158,6 +161,13 @@ impl AutopilotSection {
                 });
             }
         }
+        if !(a.observer_bandwidth_rad_s > 0.0 && a.observer_bandwidth_rad_s <= 10.0) {
+            return Err(VehicleError::Field {
+                field: "autopilot.observer_bandwidth_rad_s",
+                value: a.observer_bandwidth_rad_s,
+                allowed: "0 < bandwidth <= 10 rad/s",
+            });
+        }
         Ok(Autopilot {
             speed_kp: a.speed_kp,
             speed_ki: a.speed_ki,
@@ -168,6 +178,7 @@ impl AutopilotSection {
             pitch_kp: a.pitch_kp,
             pitch_kd: a.pitch_kd_s,
             max_bow_alpha: a.max_bow_alpha_deg.to_radians(),
+            observer_bandwidth: a.observer_bandwidth_rad_s,
         })
     }
 }

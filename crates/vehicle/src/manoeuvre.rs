@@ -38,6 +38,9 @@ pub struct Autopilot {
     pub pitch_kd: f64,
     /// Largest bow alpha the autopilot asks for, rad.
     pub max_bow_alpha: f64,
+    /// Bandwidth of the depth observer (pressure sensor with the
+    /// water-relative vertical speed), rad/s.
+    pub observer_bandwidth: f64,
 }
 
 impl Default for Autopilot {
@@ -55,6 +58,7 @@ impl Default for Autopilot {
             pitch_kp: 2.0,
             pitch_kd: 2.0,
             max_bow_alpha: 30f64.to_radians(),
+            observer_bandwidth: 0.3,
         }
     }
 }
@@ -85,6 +89,20 @@ impl SpeedHold {
         }
         t
     }
+}
+
+/// The plan-view track in the water's frame (the ground track less the
+/// current's drift): a turn in a current is a circle there.
+fn water_track(samples: &[&Sample], current: [f64; 3]) -> Vec<(f64, f64)> {
+    samples
+        .iter()
+        .map(|s| {
+            (
+                s.north_m - current[0] * s.t_s,
+                s.east_m - current[1] * s.t_s,
+            )
+        })
+        .collect()
 }
 
 /// Least-squares circle through points (Kasa's fit): centre and radius.
@@ -195,6 +213,8 @@ pub struct TurnSpec {
     pub dt: f64,
     /// Log interval, s.
     pub log_every: f64,
+    /// A constant current, NED, m/s.
+    pub current: [f64; 3],
     /// Hold the starting depth with the bow's alpha (the depth autopilot)
     /// instead of keeping alpha fixed.
     pub hold_depth: bool,
@@ -211,6 +231,7 @@ impl Default for TurnSpec {
             duration: 300.0,
             dt: 0.02,
             log_every: 0.5,
+            current: [0.0; 3],
             hold_depth: false,
             autopilot: Autopilot::default(),
         }
@@ -227,7 +248,7 @@ pub struct TurnResult {
     /// The stroke the mechanism needs for this beta (0: Phase I), mm.
     pub stroke_mm: f64,
     /// Turning radius (circle fitted to the plan-view track of the last
-    /// half), m.
+    /// half, in the water's frame), m.
     pub turning_radius_m: f64,
     /// The same in body lengths.
     pub turning_radius_body_lengths: f64,
@@ -284,6 +305,7 @@ pub fn turn(
         ..Actuators::default()
     };
     let mut sim = Sim::new(v, env, x0, act, spec.dt)?;
+    sim.set_current(spec.current)?;
     let dt = spec.dt;
     let log = sim.run(spec.duration, spec.log_every.max(dt), |_, x, _| {
         let mut b = bow;
@@ -301,14 +323,15 @@ pub fn turn(
         .iter()
         .filter(|s| s.t_s >= 0.5 * spec.duration)
         .collect();
-    let pts: Vec<(f64, f64)> = half.iter().map(|s| (s.north_m, s.east_m)).collect();
+    let pts = water_track(&half, spec.current);
     let radius = fit_circle(&pts).map_or(f64::INFINITY, |(_, r)| r);
     let r_mean = mean(half.iter().map(|s| s.r_deg_s));
     // Horizontal speed from the track.
-    let vh = mean(half.windows(2).map(|w| {
-        let (a, b) = (w[0], w[1]);
-        ((b.north_m - a.north_m).hypot(b.east_m - a.east_m)) / (b.t_s - a.t_s)
-    }));
+    let vh = mean(
+        pts.windows(2)
+            .zip(half.windows(2))
+            .map(|(p, w)| ((p[1].0 - p[0].0).hypot(p[1].1 - p[0].1)) / (w[1].t_s - w[0].t_s)),
+    );
     let yaw_rate_world = mean(half.windows(2).map(|w| {
         let mut d = w[1].yaw_deg - w[0].yaw_deg;
         if d > 180.0 {
@@ -360,6 +383,8 @@ pub struct GlideSpec {
     pub dt: f64,
     /// Log interval, s.
     pub log_every: f64,
+    /// A constant current, NED, m/s.
+    pub current: [f64; 3],
 }
 
 impl Default for GlideSpec {
@@ -373,6 +398,7 @@ impl Default for GlideSpec {
             cycles: 2,
             dt: 0.02,
             log_every: 0.5,
+            current: [0.0; 3],
         }
     }
 }
@@ -478,6 +504,7 @@ pub fn glide(
         [0.05, 0.0, 0.0, 0.0, 0.0, 0.0],
     );
     let mut sim = Sim::new(v, env, x0, Actuators::default(), spec.dt)?;
+    sim.set_current(spec.current)?;
     let mut diving = true;
     let mut legs_done = 0usize;
     let mut log = Vec::new();
@@ -555,6 +582,8 @@ pub struct SpiralSpec {
     pub dt: f64,
     /// Log interval, s.
     pub log_every: f64,
+    /// A constant current, NED, m/s.
+    pub current: [f64; 3],
 }
 
 impl Default for SpiralSpec {
@@ -568,6 +597,7 @@ impl Default for SpiralSpec {
             duration: 400.0,
             dt: 0.02,
             log_every: 0.5,
+            current: [0.0; 3],
         }
     }
 }
@@ -615,12 +645,13 @@ pub fn spiral(
     }
     let x0 = state([0.0, 0.0, 5.0], [0.0; 3], [0.2, 0.0, 0.0, 0.0, 0.0, 0.0]);
     let mut sim = Sim::new(v, env, x0, Actuators::default(), spec.dt)?;
+    sim.set_current(spec.current)?;
     let log = sim.run(spec.duration, spec.log_every.max(spec.dt), |_, _, _| cmd)?;
     let half: Vec<&Sample> = log
         .iter()
         .filter(|s| s.t_s >= 0.5 * spec.duration)
         .collect();
-    let pts: Vec<(f64, f64)> = half.iter().map(|s| (s.north_m, s.east_m)).collect();
+    let pts = water_track(&half, spec.current);
     let descent = half.first().zip(half.last()).map_or(f64::NAN, |(a, b)| {
         (b.depth_m - a.depth_m) / (b.t_s - a.t_s).max(1e-9)
     });
@@ -638,12 +669,19 @@ pub fn spiral(
 }
 
 /// The depth autopilot: depth error to a pitch command (PID with
-/// anti-windup), pitch error to the bow's alpha (PD).
+/// anti-windup), pitch error to the bow's alpha (PD). Depth and depth rate
+/// come from a complementary observer: the water-relative vertical speed
+/// (attitude and water-track velocity, fast but blind to a vertical current)
+/// integrated and pulled toward the pressure sensor's depth (slow, noisy),
+/// with a second state that learns the vertical current:
+///   d' = w_down + b + L1 (z - d),  b' = L2 (z - d),
+/// L1 = 2 w_o, L2 = w_o^2 (critically damped at the observer's bandwidth).
 #[derive(Clone, Copy, Debug)]
 struct DepthPilot {
     ap: Autopilot,
     depth: f64,
     integral: f64,
+    estimate: Option<(f64, f64)>,
 }
 
 impl DepthPilot {
@@ -652,6 +690,7 @@ impl DepthPilot {
             ap,
             depth,
             integral: 0.0,
+            estimate: None,
         }
     }
 
@@ -659,10 +698,17 @@ impl DepthPilot {
     fn alpha(&mut self, x: &StateVec, measured_depth: f64, dt: f64) -> f64 {
         let ap = &self.ap;
         let e = euler(x);
-        let depth_err = measured_depth - self.depth;
-        // Depth rate: the third row of R times the body velocity.
-        let d_rate =
+        // Water-relative vertical speed: the third row of R times nu_r.
+        let w_down =
             -e[1].sin() * x[7] + e[1].cos() * e[0].sin() * x[8] + e[1].cos() * e[0].cos() * x[9];
+        let (mut d, mut b) = self.estimate.unwrap_or((measured_depth, 0.0));
+        let wo = ap.observer_bandwidth;
+        let innov = measured_depth - d;
+        d += dt * (w_down + b + 2.0 * wo * innov);
+        b += dt * wo * wo * innov;
+        self.estimate = Some((d, b));
+        let depth_err = d - self.depth;
+        let d_rate = w_down + b;
         let raw = ap.depth_kp * depth_err + ap.depth_ki * self.integral + ap.depth_kd * d_rate;
         let pitch_cmd = raw.clamp(-ap.max_pitch, ap.max_pitch);
         if raw.abs() < ap.max_pitch || raw * depth_err < 0.0 {
@@ -728,6 +774,8 @@ pub struct DepthHoldSpec {
     pub dt: f64,
     /// Log interval, s.
     pub log_every: f64,
+    /// A constant current, NED, m/s.
+    pub current: [f64; 3],
     /// The gains.
     pub autopilot: Autopilot,
 }
@@ -745,6 +793,7 @@ impl Default for DepthHoldSpec {
             duration: 1200.0,
             dt: 0.02,
             log_every: 1.0,
+            current: [0.0; 3],
             autopilot: Autopilot::default(),
         }
     }
@@ -806,6 +855,7 @@ pub fn depth_hold(
     // The mistrim is part of the vehicle (not a command the engine follows
     // at its pumping rate): start with it in place.
     let mut sim = Sim::new(v, env, x0, act, dt)?;
+    sim.set_current(spec.current)?;
     if !(spec.depth_noise_m >= 0.0 && spec.depth_noise_m <= 1.0) {
         return Err(VehicleError::Field {
             field: "depth_noise_m",

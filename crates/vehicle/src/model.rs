@@ -26,6 +26,13 @@
 //!   The inertia about the centre of gravity is that of the nominal
 //!   distribution (a uniform solid of the hull's shape); moving masses
 //!   change r_g and so M_RB through the parallel-axis terms.
+//! * Currents: nu is the velocity relative to the water. In a constant,
+//!   irrotational current V_c (NED) the equations above hold for the
+//!   relative velocity unchanged (Fossen 2011, Property 8.1: the rigid
+//!   body's M_RB nu' + C_RB(nu) nu equals M_RB nu_r' + C_RB(nu_r) nu_r, and
+//!   every load depends on nu_r alone), and the position rate is
+//!   R nu_r + V_c. So the state carries nu_r, which is also what a
+//!   water-track sensor measures and what the speed loop holds.
 //! * The propeller pushes along body x on the axis (no moment).
 //! * The actuators (bow, buoyancy engine, movable mass, propeller) are held
 //!   over a time step (zero-order hold); their own motion is rate limited
@@ -39,7 +46,8 @@ use hugmb_hydro::added_mass::integrate;
 use hugmb_hydro::{BowPose, Flow, HullParams, SlenderBodyModel, volume};
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
-/// The state vector: NED position (3), quaternion w x y z (4), nu (6).
+/// The state vector: NED position (3), quaternion w x y z (4), nu (6),
+/// nu relative to the water.
 pub type StateVec = SVector<f64, 13>;
 
 /// The actuators' present settings.
@@ -76,6 +84,7 @@ pub struct Frozen {
     factor: Factor6,
     net_weight: f64,
     thrust: f64,
+    current: [f64; 3],
 }
 
 impl Frozen {
@@ -87,6 +96,17 @@ impl Frozen {
     /// The total mass matrix M_RB + M_A.
     pub fn mass_matrix(&self) -> Matrix6<f64> {
         self.mass_matrix
+    }
+
+    /// The same, in a constant, irrotational current (NED, m/s).
+    pub fn with_current(mut self, current: [f64; 3]) -> Self {
+        self.current = current;
+        self
+    }
+
+    /// The current, NED, m/s.
+    pub fn current(&self) -> [f64; 3] {
+        self.current
     }
 }
 
@@ -287,6 +307,7 @@ impl Vehicle {
             factor: chol,
             net_weight: self.mass - self.rho * (self.volume + a.buoyancy),
             thrust: a.thrust,
+            current: [0.0; 3],
         })
     }
 
@@ -359,9 +380,9 @@ impl Vehicle {
         };
         let pos = rv(u, v, w);
         let mut d = StateVec::zeros();
-        d[0] = pos[0];
-        d[1] = pos[1];
-        d[2] = pos[2];
+        d[0] = pos[0] + fr.current[0];
+        d[1] = pos[1] + fr.current[1];
+        d[2] = pos[2] + fr.current[2];
         d[3] = 0.5 * (-qx * p - qy * q - qz * r);
         d[4] = 0.5 * (qw * p + qy * r - qz * q);
         d[5] = 0.5 * (qw * q + qz * p - qx * r);

@@ -32,7 +32,7 @@ pub struct Sample {
     pub v_m_s: f64,
     /// Heave w, m/s.
     pub w_m_s: f64,
-    /// Speed through the water, m/s.
+    /// Speed through the water, m/s (u, v, w are relative to the water).
     pub speed_m_s: f64,
     /// Yaw rate r, deg/s.
     pub r_deg_s: f64,
@@ -67,7 +67,23 @@ pub struct Sim<'a> {
     pub t: f64,
     /// Step, s.
     pub dt: f64,
+    /// A constant current, NED, m/s (zero: still water).
+    pub current: [f64; 3],
     cache: Option<(Actuators, crate::model::Frozen)>,
+}
+
+/// Refuses a current that is not finite or faster than 3 m/s in any axis.
+pub fn check_current(c: [f64; 3]) -> Result<(), VehicleError> {
+    for v in c {
+        if !(v.abs() <= 3.0) {
+            return Err(VehicleError::Field {
+                field: "current_m_s",
+                value: v,
+                allowed: "each component finite, within +-3 m/s",
+            });
+        }
+    }
+    Ok(())
 }
 
 fn toward(x: f64, target: f64, max_step: f64) -> f64 {
@@ -100,8 +116,17 @@ impl<'a> Sim<'a> {
             act,
             t: 0.0,
             dt,
+            current: [0.0; 3],
             cache: None,
         })
+    }
+
+    /// Sets a constant current (NED, m/s; each component within 3 m/s).
+    pub fn set_current(&mut self, current: [f64; 3]) -> Result<(), VehicleError> {
+        check_current(current)?;
+        self.current = current;
+        self.cache = None;
+        Ok(())
     }
 
     /// Moves the actuators toward `cmd` over one step (rate limits, ranges,
@@ -143,7 +168,8 @@ impl<'a> Sim<'a> {
         // The mass matrix is refactored only when an actuator moved (and the
         // held values are borrowed, not copied: they are 1 kB).
         if !matches!(&self.cache, Some((a, _)) if *a == self.act) {
-            self.cache = Some((self.act, self.vehicle.frozen(&self.act)?));
+            let fr = self.vehicle.frozen(&self.act)?.with_current(self.current);
+            self.cache = Some((self.act, fr));
         }
         let Some((_, fr)) = &self.cache else {
             return Err(VehicleError::MassMatrix);

@@ -433,6 +433,71 @@ fn port_and_starboard_turns_mirror() {
     assert!(stbd.roll_deg > 0.0);
 }
 
+/// Galilean invariance: in a constant current a turn is the same turn in
+/// the water's frame (radius, rates, roll to 1e-9), and the ground track is
+/// the water track carried by the current.
+#[test]
+fn a_current_carries_the_turn_without_changing_it() {
+    let v = vehicle();
+    let spec = TurnSpec {
+        beta: -20f64.to_radians(),
+        duration: 150.0,
+        dt: 0.05,
+        ..TurnSpec::default()
+    };
+    let still = turn(&v, None, &spec).unwrap();
+    let c = [0.2, -0.15, 0.0];
+    let moving = turn(&v, None, &TurnSpec { current: c, ..spec }).unwrap();
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-9 * (1.0 + a.abs());
+    assert!(close(still.turning_radius_m, moving.turning_radius_m));
+    assert!(close(still.kinematic_radius_m, moving.kinematic_radius_m));
+    assert!(close(still.yaw_rate_deg_s, moving.yaw_rate_deg_s));
+    assert!(close(still.roll_deg, moving.roll_deg));
+    let (a, b) = (
+        still.samples.last().unwrap(),
+        moving.samples.last().unwrap(),
+    );
+    assert!((b.north_m - a.north_m - c[0] * a.t_s).abs() < 1e-9);
+    assert!((b.east_m - a.east_m - c[1] * a.t_s).abs() < 1e-9);
+    assert!(matches!(
+        turn(
+            &v,
+            None,
+            &TurnSpec {
+                current: [f64::NAN, 0.0, 0.0],
+                ..spec
+            }
+        ),
+        Err(VehicleError::Field {
+            field: "current_m_s",
+            ..
+        })
+    ));
+}
+
+/// A vertical current is learnt by the depth observer: the vehicle swims
+/// against it (pitched into it) and the depth error dies out.
+#[test]
+fn depth_hold_learns_a_vertical_current() {
+    let v = vehicle();
+    let r = depth_hold(
+        &v,
+        None,
+        &DepthHoldSpec {
+            duration: 900.0,
+            dt: 0.05,
+            current: [0.0, 0.0, 0.02],
+            ..DepthHoldSpec::default()
+        },
+    )
+    .unwrap();
+    let last = r.samples.last().unwrap();
+    assert!((last.depth_m - 10.0).abs() < 0.01, "{}", last.depth_m);
+    // Pushed down by the current, the vehicle climbs through the water.
+    assert!(last.pitch_deg > 1.0, "{}", last.pitch_deg);
+    assert!(r.max_depth_error_m < 0.5);
+}
+
 #[test]
 fn circle_fit_recovers_a_circle() {
     let pts: Vec<(f64, f64)> = (0..50)
