@@ -116,6 +116,12 @@ pub fn current_m_s(s: &str) -> Result<[f64; 3], String> {
     Ok(c)
 }
 
+/// A mistrim in kilograms, in [-5, 5] (checked against the buoyancy
+/// engine's range later).
+pub fn trim_kg(s: &str) -> Result<f64, String> {
+    finite(s, -5.0, 5.0, "kg")
+}
+
 /// A sensor noise in metres, in [0, 1].
 pub fn noise_m(s: &str) -> Result<f64, String> {
     finite(s, 0.0, 1.0, "metres")
@@ -229,7 +235,7 @@ pub struct DepthHoldArgs {
     #[arg(long, default_value = "10", value_parser = depth_m)]
     pub depth: f64,
     /// Mistrim: the vehicle this much heavier than neutral, kg.
-    #[arg(long, default_value = "0.05", allow_hyphen_values = true, value_parser = load_nm)]
+    #[arg(long, default_value = "0.05", allow_hyphen_values = true, value_parser = trim_kg)]
     pub trim_error: f64,
     /// Depth sensor noise (standard deviation), m.
     #[arg(long, default_value = "0.01", value_parser = noise_m)]
