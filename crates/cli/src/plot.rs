@@ -14,6 +14,8 @@ pub enum Kind {
     Dashed,
     /// Small dots.
     Dots,
+    /// Large open circles (a few reference points, e.g. the paper's).
+    Marker,
 }
 
 /// A named series, possibly broken into segments (gaps where undefined).
@@ -202,6 +204,9 @@ fn draw(
                     .map_err(|x| e(x.to_string()))?,
                 Kind::Dots => ch
                     .draw_series(seg.iter().map(|p| Circle::new(*p, 1, c.filled())))
+                    .map_err(|x| e(x.to_string()))?,
+                Kind::Marker => ch
+                    .draw_series(seg.iter().map(|p| Circle::new(*p, 6, c.stroke_width(2))))
                     .map_err(|x| e(x.to_string()))?,
             };
             if first && !s.label.is_empty() {

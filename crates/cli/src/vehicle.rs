@@ -247,7 +247,7 @@ pub fn write_sweep(dir: &Path, s: &Sweep) -> Result<Figs> {
             Series::new("hugmb (6-DOF)", Kind::Line, pts(&beta, |r| r.beta_deg)),
             Series::new(
                 "paper, -30 deg",
-                Kind::Dots,
+                Kind::Marker,
                 vec![(pp::TURN_BETA_DEG, pp::TURN_RADIUS_M)],
             ),
         ],
@@ -257,6 +257,33 @@ pub fn write_sweep(dir: &Path, s: &Sweep) -> Result<Figs> {
         "fig11b_radius_vs_beta.svg".into(),
         "Fig 11(b): turning radius against beta; the paper's 3.616 m at -30 deg as a dot.".into(),
     ));
+    if let Some(fit) = s.inverse_fit {
+        let line: Vec<(f64, f64)> = [-32.0, -8.0]
+            .iter()
+            .map(|b| (*b, fit.intercept + fit.slope * b))
+            .collect();
+        plot::chart(
+            &dir.join("fig11b_inverse_radius_vs_beta.svg"),
+            &format!("Fig 11(b): 1/R against beta, linear (R^2 = {:.4})", fit.r2),
+            "beta (deg)",
+            "1 / turning radius (1/m)",
+            &[
+                Series::new(
+                    "hugmb (6-DOF)",
+                    Kind::Marker,
+                    beta.iter()
+                        .map(|r| (r.beta_deg, 1.0 / r.turning_radius_m))
+                        .collect(),
+                ),
+                Series::new("least-squares line", Kind::Dashed, line),
+            ],
+            &[],
+        )?;
+        figs.push((
+            "fig11b_inverse_radius_vs_beta.svg".into(),
+            "Fig 11(b)'s linear relation: 1/R against beta with its least-squares line.".into(),
+        ));
+    }
     let speed: Vec<&TurnResult> = s.speed.iter().collect();
     plot::chart(
         &dir.join("fig12a_radius_vs_speed.svg"),
@@ -290,7 +317,7 @@ pub fn write_sweep(dir: &Path, s: &Sweep) -> Result<Figs> {
             ),
             Series::new(
                 "paper, 1/4",
-                Kind::Dots,
+                Kind::Marker,
                 vec![(pp::BOW_RATIO_AT_MIN, pp::BOW_RATIO_RADIUS_M)],
             ),
         ],
