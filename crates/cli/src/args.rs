@@ -72,6 +72,19 @@ pub enum VehicleCommand {
     Spiral(SpiralArgs),
     /// Depth hold with bow-pitch compensation and the propeller (Sect. 5).
     DepthHold(DepthHoldArgs),
+    /// Linear stability of the straight run: trim thrust and the eigenvalues of the linearised vehicle.
+    Stability(StabilityArgs),
+}
+
+/// `vehicle stability` arguments.
+#[derive(Debug, Args)]
+pub struct StabilityArgs {
+    /// One speed, m/s (default: 0.25, 0.5, 1.0 and 1.5).
+    #[arg(long, value_parser = speed_m_s)]
+    pub speed: Option<f64>,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// A simulated duration in seconds, in (0, 100000].

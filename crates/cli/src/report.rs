@@ -607,6 +607,7 @@ fn vehicle_section(
             ve::spiral_summary(&sp),
             ve::depth_summary(&dh, 1200.0),
             tm,
+            ve::stability_table(&ve::stability(design, &ve::STABILITY_SPEEDS)?),
         ],
         figures: figs,
     });

@@ -17,6 +17,7 @@ use hugmb_vehicle::manoeuvre::{
     spiral, turn,
 };
 use hugmb_vehicle::paper as pp;
+use hugmb_vehicle::stability::{Mode, StraightRun, straight_run};
 use hugmb_vehicle::{BowEnvelope, Sample, Vehicle};
 use rayon::prelude::*;
 use serde_json::json;
@@ -878,6 +879,17 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             }
             out!("{}", spiral_table(&r).render());
         }
+        VehicleCommand::Stability(a) => {
+            let speeds: Vec<f64> = match a.speed {
+                Some(v) => vec![v],
+                None => STABILITY_SPEEDS.to_vec(),
+            };
+            let runs = stability(design, &speeds)?;
+            if a.json {
+                return print_json(&json!({ "straight_run": runs }));
+            }
+            out!("{}", stability_table(&runs).render());
+        }
         VehicleCommand::DepthHold(d) if d.margin => {
             let cases = depth_margin(design, d.duration, d.dt)?;
             let t = margin_table(&cases, d.duration);
@@ -923,6 +935,55 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The speeds of the stability table, m/s.
+pub const STABILITY_SPEEDS: [f64; 4] = [0.25, 0.5, 1.0, 1.5];
+
+/// The straight run's stability at each speed.
+pub fn stability(design: &Design, speeds: &[f64]) -> Result<Vec<StraightRun>> {
+    let (v, _, _) = setup(design)?;
+    Ok(speeds
+        .iter()
+        .map(|s| straight_run(&v, *s))
+        .collect::<std::result::Result<Vec<_>, _>>()?)
+}
+
+/// The stability table: per speed, the trim and the least stable modes.
+pub fn stability_table(runs: &[StraightRun]) -> Table {
+    let mut t = Table::new(
+        "Straight run, linearised (heading's zero left out): trim thrust and the two least stable modes",
+        &[
+            "speed_m_s",
+            "trim_thrust_n",
+            "stable",
+            "mode1_re_1_s",
+            "mode1_im_rad_s",
+            "mode1_damping",
+            "mode2_re_1_s",
+            "mode2_im_rad_s",
+            "mode2_damping",
+        ],
+    );
+    for r in runs {
+        let m = |k: usize, q: fn(&Mode) -> f64| {
+            r.modes
+                .get(k)
+                .map_or_else(|| "none".to_string(), |x| f(q(x), 4))
+        };
+        t.row([
+            f(r.speed_m_s, 2),
+            f(r.trim_thrust_n, 4),
+            r.stable.to_string(),
+            m(0, |x| x.re),
+            m(0, |x| x.im),
+            m(0, |x| x.damping),
+            m(1, |x| x.re),
+            m(1, |x| x.im),
+            m(1, |x| x.damping),
+        ]);
+    }
+    t
 }
 
 /// The spiral's table (for the report).

@@ -696,3 +696,30 @@ fn vehicle_reproduces_the_papers_turning_radius_and_depth_band() {
     assert!(num(&d, "max_depth_error_m") < 0.1);
     assert_eq!(num(&d, "duration_s"), 1200.0);
 }
+
+#[test]
+fn vehicle_stability_says_which_hull_is_stable() {
+    let s = json(&["vehicle", "stability", "--json"]);
+    let runs = s["straight_run"].as_array().unwrap();
+    assert_eq!(runs.len(), 4);
+    assert!(runs.iter().all(|r| r["stable"] == true), "{s}");
+    let dir = tempfile::tempdir().unwrap();
+    let no_fin = dir.path().join("nofin.toml");
+    std::fs::write(
+        &no_fin,
+        hugmb_design::PROTOTYPE_TOML.replace("fin_height_m = 0.2", "fin_height_m = 0.0"),
+    )
+    .unwrap();
+    let s = json(&[
+        "--design",
+        no_fin.to_str().unwrap(),
+        "vehicle",
+        "stability",
+        "--speed",
+        "0.5",
+        "--json",
+    ]);
+    let r = &s["straight_run"][0];
+    assert_eq!(r["stable"], false);
+    assert!(num(r, "max_real_part") > 0.0);
+}

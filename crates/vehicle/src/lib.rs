@@ -14,6 +14,7 @@
 //! | [`sim`] | the loop: controller, rate-limited actuators, log |
 //! | [`manoeuvre`] | turn, sawtooth glide, spiral, depth hold, sweeps, and their metrics |
 //! | [`steady`] | the steady-glide equilibrium of the same model |
+//! | [`stability`] | linear stability of the straight run (eigenvalues) |
 //! | [`paper`] | the paper's vehicle-level numbers (to compare with) |
 
 #![forbid(unsafe_code)]
@@ -26,6 +27,7 @@ pub mod model;
 pub mod paper;
 pub mod params;
 pub mod sim;
+pub mod stability;
 pub mod steady;
 
 pub use envelope::{BowCommand, BowEnvelope};

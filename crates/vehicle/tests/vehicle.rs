@@ -9,7 +9,6 @@ use hugmb_vehicle::integrate::{dopri, rk4_step};
 use hugmb_vehicle::manoeuvre::*;
 use hugmb_vehicle::steady::steady_glide;
 use hugmb_vehicle::*;
-use nalgebra::DMatrix;
 use proptest::prelude::*;
 
 fn vehicle() -> Vehicle {
@@ -212,53 +211,46 @@ fn simulated_steady_glide_matches_the_equilibrium() {
 
 /// Every eigenvalue of the straight run at 0.25 to 1.5 m/s (bar the yaw
 /// angle's zero) has a negative real part: the default wing station and
-/// fin were chosen by this test (docs/VALIDATION.md).
+/// fin were chosen by this test (docs/VALIDATION.md); without the fin the
+/// yaw diverges, with session 1's wing station the pitch oscillation grows.
 #[test]
-fn straight_run_is_stable() {
+fn straight_run_is_stable_and_needs_its_fin_and_wing_station() {
     let v = vehicle();
     for speed in [0.25, 0.5, 1.0, 1.5] {
-        let x0 = state([0.0; 3], [0.0; 3], [speed, 0.0, 0.0, 0.0, 0.0, 0.0]);
-        // Trim thrust by bisection on u'.
-        let (mut lo, mut hi) = (0.0, 20.0);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            let fr = v
-                .frozen(&Actuators {
-                    thrust: mid,
-                    ..Actuators::default()
-                })
-                .unwrap();
-            if v.derivative(&fr, &x0)[7] > 0.0 {
-                hi = mid
-            } else {
-                lo = mid
-            }
-        }
-        let fr = v
-            .frozen(&Actuators {
-                thrust: lo,
-                ..Actuators::default()
-            })
-            .unwrap();
-        let idx = [4usize, 5, 6, 7, 8, 9, 10, 11, 12];
-        let mut j = DMatrix::<f64>::zeros(9, 9);
-        for (c, &k) in idx.iter().enumerate() {
-            let (mut xp, mut xm) = (x0, x0);
-            xp[k] += 1e-6;
-            xm[k] -= 1e-6;
-            let (dp, dm) = (v.derivative(&fr, &xp), v.derivative(&fr, &xm));
-            for (r, &kk) in idx.iter().enumerate() {
-                j[(r, c)] = (dp[kk] - dm[kk]) / 2e-6;
-            }
-        }
-        let worst = j
-            .complex_eigenvalues()
-            .iter()
-            .map(|z| z.re)
-            .filter(|re| re.abs() > 1e-6)
-            .fold(f64::NEG_INFINITY, f64::max);
-        assert!(worst < 0.0, "unstable at {speed} m/s: {worst}");
+        let s = hugmb_vehicle::stability::straight_run(&v, speed).unwrap();
+        assert!(s.stable, "unstable at {speed} m/s: {:?}", s.modes);
+        // 9 states: the heading's zero dropped, conjugate pairs counted once.
+        assert!(s.modes.len() >= 4 && s.modes.len() <= 8, "{:?}", s.modes);
+        assert!(s.trim_thrust_n > 0.0 && s.trim_thrust_n < 10.0);
+        // The trim thrust is the drag: 1/2 rho V^2 C_D A.
+        let drag = 0.5 * 1025.0 * speed * speed * v.hydro.drag_area(speed);
+        assert!((s.trim_thrust_n - drag).abs() < 1e-6 * drag.max(1.0));
     }
+    let bare = |hull: HullParams| {
+        let v = Vehicle::new(hull, 1025.0, VehicleParams::default()).unwrap();
+        hugmb_vehicle::stability::straight_run(&v, 0.5).unwrap()
+    };
+    let no_fin = bare(HullParams {
+        fin_height: 0.0,
+        ..HullParams::default()
+    });
+    assert!(
+        !no_fin.stable && no_fin.modes[0].im == 0.0,
+        "{:?}",
+        no_fin.modes
+    );
+    let forward_wing = bare(HullParams {
+        wing_position: 0.7,
+        ..HullParams::default()
+    });
+    assert!(!forward_wing.stable && forward_wing.modes[0].im > 0.0);
+    assert!(matches!(
+        hugmb_vehicle::stability::straight_run(&v, 5.0),
+        Err(VehicleError::Field {
+            field: "speed_m_s",
+            ..
+        })
+    ));
 }
 
 #[test]
