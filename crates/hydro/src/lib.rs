@@ -1,16 +1,19 @@
 //! # hugmb-hydro
 //!
 //! The hull of the hybrid underwater glider with a movable bow (the paper's
-//! Sect. 2; Table 1 is lost): profile, the bow deflected by the mechanism,
-//! STL export, and slender-body added mass. The hydrodynamic force model and
-//! the coefficient tables (issue 5) build on it.
+//! Sect. 2; Table 1 is lost): profile, wings and tail fin, the bow deflected
+//! by the mechanism, STL export, slender-body added mass, a hydrodynamic
+//! force model derived from the geometry alone (with the bow's terms, every
+//! element at its own velocity), and the coefficient-table CSV that CFD
+//! results fill, with the paper's linear-superposition fit (Sect. 2.1,
+//! Fig 5). hugmb-vehicle builds the 6-DOF glider on it.
 //!
 //! | module | what |
 //! |---|---|
-//! | [`hull`] | parameters (validated), Myring profiles, wing planform, the mechanism-to-body frame map |
+//! | [`hull`] | parameters (validated), Myring profiles, wing planform, tail fin, the mechanism-to-body frame map |
 //! | [`mesh`] | triangulated surface with the deflected bow, STL, enclosed volume |
 //! | [`added_mass`](mod@added_mass) | strip-theory added-mass matrix, displaced volume |
-//! | [`forces`] | the geometry-derived force model with the bow's terms |
+//! | [`forces`] | the geometry-derived force model with the bow's terms: quasi-steady loads, potential (Munk) loads |
 //! | [`table`] | the coefficient-table CSV, sweeps, the linear-superposition fit |
 
 #![forbid(unsafe_code)]
