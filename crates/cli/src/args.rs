@@ -54,6 +54,11 @@ pub enum Command {
 /// `vehicle` arguments.
 #[derive(Debug, Args)]
 pub struct VehicleArgs {
+    /// A coefficient table (CSV, `hugmb hydro --table`'s format; moments about
+    /// mid-length) from CFD: it corrects the default loads over its grid of
+    /// AOA, alpha and beta.
+    #[arg(long, global = true, value_name = "FILE")]
+    pub table: Option<PathBuf>,
     /// The manoeuvre.
     #[command(subcommand)]
     pub command: VehicleCommand,

@@ -575,15 +575,16 @@ fn vehicle_section(
     sections: &mut Vec<Section>,
 ) -> Result<serde_json::Value> {
     use crate::vehicle as ve;
-    let sw = ve::sweep(design, 300.0, 0.02)?;
+    let d = &ve::VehicleDesign::plain(design);
+    let sw = ve::sweep(d, 300.0, 0.02)?;
     let mut figs = ve::write_sweep(dir, &sw)?;
-    let gl = ve::glide_study(design, 3.0, 0.02, [0.0; 3])?;
+    let gl = ve::glide_study(d, 3.0, 0.02, [0.0; 3])?;
     figs.extend(ve::write_glide(dir, &gl)?);
-    let sp = ve::run_spiral(design, 20.0, -20.0, 400.0, 0.02, [0.0; 3])?;
+    let sp = ve::run_spiral(d, 20.0, -20.0, 400.0, 0.02, [0.0; 3])?;
     figs.extend(ve::write_spiral(dir, &sp)?);
-    let dh = ve::run_depth_hold(design, 1200.0, 0.02, 10.0, 0.05, 0.01, [0.0; 3])?;
+    let dh = ve::run_depth_hold(d, 1200.0, 0.02, 10.0, 0.05, 0.01, [0.0; 3])?;
     figs.extend(ve::write_depth(dir, &dh, 1200.0)?);
-    let margin = ve::depth_margin(design, 1200.0, 0.02)?;
+    let margin = ve::depth_margin(d, 1200.0, 0.02)?;
     let tm = ve::margin_table(&margin, 1200.0);
     tm.write_csv(&dir.join("vehicle_depth_hold_margin.csv"))?;
     let [t1, t2, t3] = ve::sweep_tables(&sw);
@@ -607,7 +608,7 @@ fn vehicle_section(
             ve::spiral_summary(&sp),
             ve::depth_summary(&dh, 1200.0),
             tm,
-            ve::stability_table(&ve::stability(design, &ve::STABILITY_SPEEDS)?),
+            ve::stability_table(&ve::stability(d, &ve::STABILITY_SPEEDS)?),
         ],
         figures: figs,
     });

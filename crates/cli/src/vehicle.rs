@@ -11,6 +11,7 @@ use crate::error::{CliError, Result};
 use crate::output::{Table, ensure_dir, f, print_json};
 use crate::plot::{self, Kind, Ref, Series};
 use hugmb_design::Design;
+use hugmb_hydro::table::{Row, from_csv};
 use hugmb_vehicle::manoeuvre::{
     Autopilot, DepthHoldResult, DepthHoldSpec, GlidePoint, GlideResult, GlideSpec, LineFit,
     SpiralResult, SpiralSpec, TurnResult, TurnSpec, depth_hold, fit_line, glide, glide_curve,
@@ -23,9 +24,33 @@ use rayon::prelude::*;
 use serde_json::json;
 use std::path::Path;
 
+/// A design and, optionally, a coefficient table (CFD) correcting its
+/// hull's loads.
+#[derive(Clone, Copy)]
+pub struct VehicleDesign<'a> {
+    /// The design.
+    pub design: &'a Design,
+    /// The table's rows (`hugmb_hydro::table`), if any.
+    pub table: Option<&'a [Row]>,
+}
+
+impl<'a> VehicleDesign<'a> {
+    /// The design alone (the geometry-derived loads).
+    pub fn plain(design: &'a Design) -> Self {
+        VehicleDesign {
+            design,
+            table: None,
+        }
+    }
+}
+
 /// The vehicle, the mechanism's reach and the autopilot of a design.
-pub fn setup(design: &Design) -> Result<(Vehicle, BowEnvelope, Autopilot)> {
-    let v = hugmb_design::vehicle::vehicle(&design.file.hull, &design.file.vehicle)?;
+pub fn setup(d: &VehicleDesign) -> Result<(Vehicle, BowEnvelope, Autopilot)> {
+    let design = d.design;
+    let v = with_table(
+        hugmb_design::vehicle::vehicle(&design.file.hull, &design.file.vehicle)?,
+        d,
+    )?;
     let env = BowEnvelope {
         geometry: design.geometry,
         drive_box: an::range(design)?.drive_box(),
@@ -34,11 +59,23 @@ pub fn setup(design: &Design) -> Result<(Vehicle, BowEnvelope, Autopilot)> {
     Ok((v, env, ap))
 }
 
-/// A vehicle with another bow-to-body ratio (the rest of the design kept).
-fn with_bow_ratio(design: &Design, ratio: f64) -> Result<Vehicle> {
-    let mut hull = design.file.hull;
+fn with_table(v: Vehicle, d: &VehicleDesign) -> Result<Vehicle> {
+    Ok(match d.table {
+        Some(rows) => v.with_table(rows)?,
+        None => v,
+    })
+}
+
+/// A vehicle with another bow-to-body ratio (the rest of the design kept;
+/// a coefficient table, which belongs to the design's own hull, is not
+/// applied).
+fn with_bow_ratio(d: &VehicleDesign, ratio: f64) -> Result<Vehicle> {
+    let mut hull = d.design.file.hull;
     hull.bow_ratio = ratio;
-    Ok(hugmb_design::vehicle::vehicle(&hull, &design.file.vehicle)?)
+    Ok(hugmb_design::vehicle::vehicle(
+        &hull,
+        &d.design.file.vehicle,
+    )?)
 }
 
 /// The turning-radius sweeps of Figs 11b and 12.
@@ -65,8 +102,8 @@ pub const SPEEDS: [f64; 4] = [0.25, 0.5, 0.75, 1.0];
 pub const RATIOS: [f64; 5] = [0.1, 0.125, 0.15, 0.2, 0.25];
 
 /// Runs the sweeps.
-pub fn sweep(design: &Design, duration: f64, dt: f64) -> Result<Sweep> {
-    let (v, env, ap) = setup(design)?;
+pub fn sweep(d: &VehicleDesign, duration: f64, dt: f64) -> Result<Sweep> {
+    let (v, env, ap) = setup(d)?;
     let spec = |beta: f64, speed: f64| TurnSpec {
         beta: beta.to_radians(),
         speed,
@@ -94,7 +131,7 @@ pub fn sweep(design: &Design, duration: f64, dt: f64) -> Result<Sweep> {
         .collect::<std::result::Result<Vec<_>, _>>()?;
     let vehicles = RATIOS
         .iter()
-        .map(|r| with_bow_ratio(design, *r).map(|v| (*r, v)))
+        .map(|r| with_bow_ratio(d, *r).map(|v| (*r, v)))
         .collect::<Result<Vec<_>>>()?;
     let ratio = vehicles
         .par_iter()
@@ -349,12 +386,12 @@ pub const SENSITIVITY_BG_M: [f64; 4] = [0.005, 0.01, 0.02, 0.04];
 
 /// Runs the glide study.
 pub fn glide_study(
-    design: &Design,
+    d: &VehicleDesign,
     bow_alpha_deg: f64,
     dt: f64,
     current: [f64; 3],
 ) -> Result<GlideStudy> {
-    let (v, env, _) = setup(design)?;
+    let (v, env, _) = setup(d)?;
     let spec = GlideSpec {
         dt,
         current,
@@ -372,9 +409,12 @@ pub fn glide_study(
     let curve = glide_curve(&v, Some(&env), 30f64.to_radians(), 0.5f64.to_radians())?;
     let mut sensitivity = Vec::new();
     for bg in SENSITIVITY_BG_M {
-        let mut section = design.file.vehicle;
+        let mut section = d.design.file.vehicle;
         section.ballast_bg_m = bg;
-        let vb = hugmb_design::vehicle::vehicle(&design.file.hull, &section)?;
+        let vb = with_table(
+            hugmb_design::vehicle::vehicle(&d.design.file.hull, &section)?,
+            d,
+        )?;
         sensitivity.push((
             bg,
             glide_curve(&vb, Some(&env), 30f64.to_radians(), 0.5f64.to_radians())?,
@@ -640,7 +680,7 @@ fn depth_table(r: &DepthHoldResult, duration: f64) -> Table {
 
 /// The depth-hold run of a design.
 pub fn run_depth_hold(
-    design: &Design,
+    d: &VehicleDesign,
     duration: f64,
     dt: f64,
     depth: f64,
@@ -648,7 +688,7 @@ pub fn run_depth_hold(
     noise_m: f64,
     current: [f64; 3],
 ) -> Result<DepthHoldResult> {
-    let (v, env, ap) = setup(design)?;
+    let (v, env, ap) = setup(d)?;
     Ok(depth_hold(
         &v,
         Some(&env),
@@ -679,7 +719,7 @@ pub type MarginCase = (f64, f64, f64, DepthHoldResult);
 
 /// Depth hold over a grid of mistrims and sensor noises, then vertical
 /// currents (in parallel): how far the 0.1 m band holds.
-pub fn depth_margin(design: &Design, duration: f64, dt: f64) -> Result<Vec<MarginCase>> {
+pub fn depth_margin(d: &VehicleDesign, duration: f64, dt: f64) -> Result<Vec<MarginCase>> {
     let mut cases: Vec<(f64, f64, f64)> = MARGIN_TRIMS_KG
         .iter()
         .flat_map(|t| MARGIN_NOISES_M.iter().map(move |n| (*t, *n, 0.0)))
@@ -692,7 +732,7 @@ pub fn depth_margin(design: &Design, duration: f64, dt: f64) -> Result<Vec<Margi
     cases
         .par_iter()
         .map(|&(t, n, c)| {
-            run_depth_hold(design, duration, dt, 10.0, t, n, [0.0, 0.0, c]).map(|r| (t, n, c, r))
+            run_depth_hold(d, duration, dt, 10.0, t, n, [0.0, 0.0, c]).map(|r| (t, n, c, r))
         })
         .collect()
 }
@@ -731,14 +771,14 @@ pub fn margin_table(cases: &[MarginCase], duration: f64) -> Table {
 
 /// The spiral run of a design.
 pub fn run_spiral(
-    design: &Design,
+    d: &VehicleDesign,
     alpha_deg: f64,
     beta_deg: f64,
     duration: f64,
     dt: f64,
     current: [f64; 3],
 ) -> Result<SpiralResult> {
-    let (v, env, _) = setup(design)?;
+    let (v, env, _) = setup(d)?;
     Ok(spiral(
         &v,
         Some(&env),
@@ -783,9 +823,28 @@ pub fn write_depth(dir: &Path, r: &DepthHoldResult, duration: f64) -> Result<Fig
 
 /// `hugmb vehicle`.
 pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
+    let rows = match &a.table {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| CliError::Write {
+                path: path.display().to_string(),
+                message: format!("cannot read: {e}"),
+            })?;
+            Some(from_csv(&text).map_err(|e| CliError::Flag {
+                flag: "--table",
+                value: path.display().to_string(),
+                allowed: e.to_string(),
+            })?)
+        }
+        None => None,
+    };
+    let vd = VehicleDesign {
+        design,
+        table: rows.as_deref(),
+    };
+    let d = &vd;
     match &a.command {
         VehicleCommand::Turn(t) => {
-            let (v, env, ap) = setup(design)?;
+            let (v, env, ap) = setup(d)?;
             let r = turn(
                 &v,
                 Some(&env),
@@ -817,7 +876,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             );
         }
         VehicleCommand::Sweep(s) => {
-            let sw = sweep(design, s.duration, s.dt)?;
+            let sw = sweep(d, s.duration, s.dt)?;
             if let Some(dir) = &s.out {
                 write_sweep(dir, &sw)?;
             }
@@ -846,7 +905,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             }
         }
         VehicleCommand::Glide(g) => {
-            let st = glide_study(design, g.bow_alpha, g.dt, g.current)?;
+            let st = glide_study(d, g.bow_alpha, g.dt, g.current)?;
             if let Some(dir) = &g.out {
                 write_glide(dir, &st)?;
             }
@@ -870,7 +929,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             outln!("{}", sensitivity_table(&st).render());
         }
         VehicleCommand::Spiral(s) => {
-            let r = run_spiral(design, s.alpha, s.beta, s.duration, s.dt, s.current)?;
+            let r = run_spiral(d, s.alpha, s.beta, s.duration, s.dt, s.current)?;
             if let Some(dir) = &s.out {
                 write_run(dir, "vehicle_spiral", "Spiral", &r.samples)?;
             }
@@ -884,22 +943,22 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 Some(v) => vec![v],
                 None => STABILITY_SPEEDS.to_vec(),
             };
-            let runs = stability(design, &speeds)?;
+            let runs = stability(d, &speeds)?;
             if a.json {
                 return print_json(&json!({ "straight_run": runs }));
             }
             out!("{}", stability_table(&runs).render());
         }
-        VehicleCommand::DepthHold(d) if d.margin => {
-            let cases = depth_margin(design, d.duration, d.dt)?;
-            let t = margin_table(&cases, d.duration);
-            if let Some(dir) = &d.out {
+        VehicleCommand::DepthHold(dh) if dh.margin => {
+            let cases = depth_margin(d, dh.duration, dh.dt)?;
+            let t = margin_table(&cases, dh.duration);
+            if let Some(dir) = &dh.out {
                 ensure_dir(dir)?;
                 t.write_csv(&dir.join("vehicle_depth_hold_margin.csv"))?;
             }
-            if d.json {
+            if dh.json {
                 return print_json(&json!({
-                    "duration_s": d.duration, "dt_s": d.dt,
+                    "duration_s": dh.duration, "dt_s": dh.dt,
                     "cases": cases.iter().map(|(t, n, c, r)| json!({
                         "trim_error_kg": t, "depth_noise_m": n, "current_down_m_s": c,
                         "max_depth_error_m": r.max_depth_error_m,
@@ -911,27 +970,27 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             }
             out!("{}", t.render());
         }
-        VehicleCommand::DepthHold(d) => {
+        VehicleCommand::DepthHold(dh) => {
             let r = run_depth_hold(
-                design,
-                d.duration,
-                d.dt,
-                d.depth,
-                d.trim_error,
-                d.noise,
-                d.current,
+                d,
+                dh.duration,
+                dh.dt,
+                dh.depth,
+                dh.trim_error,
+                dh.noise,
+                dh.current,
             )?;
-            if let Some(dir) = &d.out {
-                write_depth(dir, &r, d.duration)?;
+            if let Some(dir) = &dh.out {
+                write_depth(dir, &r, dh.duration)?;
             }
-            if d.json {
+            if dh.json {
                 return print_json(&json!({
-                    "duration_s": d.duration, "dt_s": d.dt, "depth_m": d.depth,
+                    "duration_s": dh.duration, "dt_s": dh.dt, "depth_m": dh.depth,
                     "max_depth_error_m": r.max_depth_error_m, "depth_hold": r,
                     "paper_band_m": pp::DEPTH_BAND_M,
                 }));
             }
-            out!("{}", depth_table(&r, d.duration).render());
+            out!("{}", depth_table(&r, dh.duration).render());
         }
     }
     Ok(())
@@ -941,8 +1000,8 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
 pub const STABILITY_SPEEDS: [f64; 4] = [0.25, 0.5, 1.0, 1.5];
 
 /// The straight run's stability at each speed.
-pub fn stability(design: &Design, speeds: &[f64]) -> Result<Vec<StraightRun>> {
-    let (v, _, _) = setup(design)?;
+pub fn stability(d: &VehicleDesign, speeds: &[f64]) -> Result<Vec<StraightRun>> {
+    let (v, _, _) = setup(d)?;
     Ok(speeds
         .iter()
         .map(|s| straight_run(&v, *s))

@@ -723,3 +723,32 @@ fn vehicle_stability_says_which_hull_is_stable() {
     assert_eq!(r["stable"], false);
     assert!(num(r, "max_real_part") > 0.0);
 }
+
+#[test]
+fn vehicle_reads_a_coefficient_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    hugmb().args(["hydro", "--out", out]).assert().success();
+    let table = dir.path().join("fig5_coefficients.csv");
+    let args = ["vehicle", "turn", "--beta", "-20", "--duration", "100", "--dt", "0.05", "--json"];
+    let plain = num(&json(&args), "turning_radius_m");
+    let mut with: Vec<&str> = args.to_vec();
+    with.extend(["--table", table.to_str().unwrap()]);
+    // The default model's own table corrects nothing.
+    let same = num(&json(&with), "turning_radius_m");
+    assert!((same - plain).abs() < 1e-6 * plain, "{same} vs {plain}");
+    // A table that is not a full grid is refused, naming the gap.
+    let text = std::fs::read_to_string(&table).unwrap();
+    let cut: String = text
+        .lines()
+        .enumerate()
+        .filter(|(k, _)| *k != 2)
+        .map(|(_, l)| format!("{l}\n"))
+        .collect();
+    let bad = dir.path().join("cut.csv");
+    std::fs::write(&bad, cut).unwrap();
+    fails(
+        &["vehicle", "--table", bad.to_str().unwrap(), "turn"],
+        &["coefficient table", "rows"],
+    );
+}

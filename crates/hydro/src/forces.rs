@@ -12,7 +12,8 @@
 //! point's velocity or is normal to it (the loads never feed energy in).
 //! * skin friction: ITTC-57 C_f = 0.075 / (log10 Re - 2)^2 on the wetted area,
 //!   with Hoerner's form factor 1 + 1.5 (d/L)^1.5 + 7 (d/L)^3, plus the
-//!   wings' and the fin's profile drag 2 C_f (1 + 2 t/c), along -velocity;
+//!   wings' and the fin's profile drag 2 C_f (1 + 2 t/c), along -velocity
+//!   at the centre of the wetted area;
 //! * wing lift: each wing panel at its area centroid (quarter chord), with
 //!   the lift slope of the whole wing's aspect ratio A by Helmbold,
 //!   C_La = 2 pi A / (2 + sqrt(A^2 + 4)), capped at +-12 deg of incidence
@@ -172,6 +173,7 @@ pub struct SlenderBodyModel {
     added: Matrix6<f64>,
     wetted: f64,
     friction_area: f64,
+    drag_at: [f64; 3],
     wing_area: f64,
     wing_cla: f64,
     wings: [Surface; 2],
@@ -209,6 +211,16 @@ impl SlenderBodyModel {
             l,
             n,
         );
+        // Centre of the wetted area (of the body of revolution).
+        let slope = |x: f64| {
+            (1.0 + ((p.radius(x + h) - p.radius((x - h).max(0.0))) / (2.0 * h)).powi(2)).sqrt()
+        };
+        let wetted_x = -integrate(
+            |x| 2.0 * std::f64::consts::PI * p.radius(x) * slope(x) * x,
+            0.0,
+            l,
+            n,
+        ) / wetted.max(1e-12);
         let (r, b) = (0.5 * p.diameter, 0.5 * p.wing_span);
         let wing_area = 2.0 * integrate(|y| p.chord(y), r, b, 400);
         let ar = (2.0 * (b - r)).powi(2) / wing_area;
@@ -274,6 +286,7 @@ impl SlenderBodyModel {
             added,
             wetted,
             friction_area,
+            drag_at: [wetted_x - x_ref, 0.0, 0.0],
             wing_area,
             wing_cla,
             wings: [panel(1.0), panel(-1.0)],
@@ -410,11 +423,13 @@ impl SlenderBodyModel {
         if speed == 0.0 && norm(f.rates) == 0.0 {
             return out;
         }
-        // Drag along -velocity at the reference point.
-        let d = 0.5 * self.rho * speed * self.drag_area(speed);
-        out.force[0] -= d * vel[0];
-        out.force[1] -= d * vel[1];
-        out.force[2] -= d * vel[2];
+        // Friction drag along -velocity at the centre of the wetted area
+        // (a fixed point of the hull, so the loads do not depend on the
+        // reference point chosen), with that point's own velocity.
+        let vd = f.at(self.drag_at);
+        let sd = norm(vd);
+        let d = 0.5 * self.rho * sd * self.drag_area(sd);
+        out.add_at(self.drag_at, [-d * vd[0], -d * vd[1], -d * vd[2]]);
         for w in &self.wings {
             self.surface(f, w, false, &mut out);
         }

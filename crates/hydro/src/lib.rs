@@ -29,3 +29,4 @@ pub use added_mass::{AddedMassError, added_mass, lamb_k1, volume};
 pub use forces::{BowPose, Flow, Loads6, SlenderBodyModel};
 pub use hull::{HullError, HullParams};
 pub use mesh::{Mesh, bow_rotation_body, hull_mesh};
+pub use table::TableCorrection;

@@ -6,6 +6,15 @@
 //!
 //! CSV columns (one row per case; angles in degrees, SI otherwise):
 //! `aoa_deg,alpha_deg,beta_deg,speed_m_s,X_N,Y_N,Z_N,K_Nm,M_Nm,N_Nm`.
+//! Body axes forward-right-down; sideslip 0; the bow's stroke s = 0; the
+//! moments about the point on the axis at mid-length (x = -L/2), where
+//! `hugmb hydro` writes them.
+//!
+//! [`TableCorrection`] turns a full grid (every AOA x alpha x beta at one
+//! speed) into what the table says beyond the default model, for the
+//! vehicle to add to its loads: the CFD then sets the steady longitudinal
+//! and bow loads, and the default model keeps what a zero-sideslip steady
+//! table cannot give (sideslip, body rates).
 
 use crate::forces::{Flow, SlenderBodyModel};
 use hugmb_mechanism::Attitude;
@@ -56,6 +65,9 @@ pub enum TableError {
     /// Too few cases.
     #[error("coefficient table: {0} cases cannot determine a 4-term fit")]
     TooFew(usize),
+    /// Not a full grid at one speed (what a correction needs).
+    #[error("coefficient table: {0}")]
+    Grid(String),
 }
 
 /// Sweeps the model over a grid of AOA, alpha, beta at one speed.
@@ -162,4 +174,167 @@ pub fn fit_linear(rows: &[Row], q: fn(&Row) -> f64) -> Result<LinearFit, TableEr
         max_residual: r.amax(),
         rms_value: (b.norm_squared() / n).sqrt(),
     })
+}
+
+/// The table's loads less the default model's, on the table's grid, about
+/// the model's reference point, at the table's speed: a CFD correction of
+/// the default model. Between grid points it is interpolated (trilinear in
+/// AOA, alpha, beta), outside the grid it holds the nearest edge, and it
+/// scales with the square of the speed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TableCorrection {
+    aoa: Vec<f64>,
+    alpha: Vec<f64>,
+    beta: Vec<f64>,
+    speed: f64,
+    delta: Vec<[f64; 6]>,
+}
+
+fn axis(rows: &[Row], q: fn(&Row) -> f64) -> Vec<f64> {
+    let mut v: Vec<f64> = rows.iter().map(q).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    v
+}
+
+fn bracket(grid: &[f64], x: f64) -> (usize, usize, f64) {
+    if grid.len() < 2 || x <= grid[0] {
+        return (0, 0, 0.0);
+    }
+    let last = grid.len() - 1;
+    if x >= grid[last] {
+        return (last, last, 0.0);
+    }
+    let i = grid
+        .partition_point(|g| *g <= x)
+        .saturating_sub(1)
+        .min(last - 1);
+    (i, i + 1, (x - grid[i]) / (grid[i + 1] - grid[i]))
+}
+
+impl TableCorrection {
+    /// The correction of `model` by the table `rows`, whose moments are
+    /// about the axis point `x_ref_table` (body x, m; `hugmb hydro` writes
+    /// them about -L/2). Refuses a table that is not one full grid at one
+    /// speed, naming what is missing.
+    pub fn new(
+        rows: &[Row],
+        model: &SlenderBodyModel,
+        x_ref_table: f64,
+    ) -> Result<Self, TableError> {
+        let first = rows
+            .first()
+            .ok_or_else(|| TableError::Grid("the table has no rows".into()))?;
+        let speed = first.speed_m_s;
+        if !(speed > 0.0 && speed.is_finite()) {
+            return Err(TableError::Grid(format!(
+                "speed_m_s = {speed} (a speed > 0 is needed)"
+            )));
+        }
+        if let Some(r) = rows.iter().find(|r| (r.speed_m_s - speed).abs() > 1e-9) {
+            return Err(TableError::Grid(format!(
+                "rows at two speeds ({speed} and {} m/s): a correction needs one",
+                r.speed_m_s
+            )));
+        }
+        let (aoa, alpha, beta) = (
+            axis(rows, |r| r.aoa_deg),
+            axis(rows, |r| r.alpha_deg),
+            axis(rows, |r| r.beta_deg),
+        );
+        let n = aoa.len() * alpha.len() * beta.len();
+        if rows.len() != n {
+            return Err(TableError::Grid(format!(
+                "{} rows, but the grid of {} AOA x {} alpha x {} beta values needs {n}",
+                rows.len(),
+                aoa.len(),
+                alpha.len(),
+                beta.len()
+            )));
+        }
+        let idx = |v: &[f64], x: f64| v.iter().position(|g| (g - x).abs() < 1e-9);
+        let mut delta = vec![[f64::NAN; 6]; n];
+        let d = x_ref_table - model.x_ref;
+        for r in rows {
+            let (Some(i), Some(j), Some(k)) = (
+                idx(&aoa, r.aoa_deg),
+                idx(&alpha, r.alpha_deg),
+                idx(&beta, r.beta_deg),
+            ) else {
+                return Err(TableError::Grid("a row off the grid".into()));
+            };
+            let m = model.loads(
+                &Flow::steady(speed, r.aoa_deg.to_radians(), 0.0),
+                Attitude::new(r.alpha_deg.to_radians(), r.beta_deg.to_radians()),
+                0.0,
+            );
+            // The table's moments moved to the model's reference point.
+            let (mk, mm, mn) = (r.K_Nm, r.M_Nm - d * r.Z_N, r.N_Nm + d * r.Y_N);
+            delta[(i * alpha.len() + j) * beta.len() + k] = [
+                r.X_N - m.force[0],
+                r.Y_N - m.force[1],
+                r.Z_N - m.force[2],
+                mk - m.moment[0],
+                mm - m.moment[1],
+                mn - m.moment[2],
+            ];
+        }
+        if let Some(p) = delta.iter().position(|v| v[0].is_nan()) {
+            let (i, j, k) = (
+                p / (alpha.len() * beta.len()),
+                (p / beta.len()) % alpha.len(),
+                p % beta.len(),
+            );
+            return Err(TableError::Grid(format!(
+                "no row for AOA = {} deg, alpha = {} deg, beta = {} deg (a row is there twice)",
+                aoa[i], alpha[j], beta[k]
+            )));
+        }
+        if !delta.iter().flatten().all(|v| v.is_finite()) {
+            return Err(TableError::Grid("a load is not a finite number".into()));
+        }
+        Ok(TableCorrection {
+            aoa,
+            alpha,
+            beta,
+            speed,
+            delta,
+        })
+    }
+
+    /// The correction (X, Y, Z, K, M, N) at AOA, alpha, beta (rad) and speed.
+    pub fn delta(&self, aoa: f64, alpha: f64, beta: f64, speed: f64) -> [f64; 6] {
+        let (a0, a1, ta) = bracket(&self.aoa, aoa.to_degrees());
+        let (b0, b1, tb) = bracket(&self.alpha, alpha.to_degrees());
+        let (c0, c1, tc) = bracket(&self.beta, beta.to_degrees());
+        let at = |i: usize, j: usize, k: usize| {
+            &self.delta[(i * self.alpha.len() + j) * self.beta.len() + k]
+        };
+        let scale = (speed / self.speed).powi(2);
+        let mut out = [0.0; 6];
+        for (i, wi) in [(a0, 1.0 - ta), (a1, ta)] {
+            for (j, wj) in [(b0, 1.0 - tb), (b1, tb)] {
+                for (k, wk) in [(c0, 1.0 - tc), (c1, tc)] {
+                    let w = wi * wj * wk * scale;
+                    if w != 0.0 {
+                        let v = at(i, j, k);
+                        for q in 0..6 {
+                            out[q] += w * v[q];
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The table's speed, m/s.
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+
+    /// The grid's size: AOA, alpha, beta values.
+    pub fn shape(&self) -> [usize; 3] {
+        [self.aoa.len(), self.alpha.len(), self.beta.len()]
+    }
 }

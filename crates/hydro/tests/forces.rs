@@ -122,3 +122,101 @@ proptest::proptest! {
         proptest::prop_assert!(power <= 1e-12, "{}", power);
     }
 }
+
+#[test]
+fn a_table_of_the_model_corrects_nothing_from_any_reference_point() {
+    // The table written about mid-length, the correction built for a model
+    // about another point: the same physical loads, so no correction.
+    let rows = grid();
+    let other = SlenderBodyModel::new(HullParams::default(), 1025.0, -0.745);
+    let c = TableCorrection::new(&rows, &other, -0.8).unwrap();
+    assert_eq!(c.shape(), [5, 5, 5]);
+    for (aoa, al, be) in [
+        (0.0, 0.0, 0.0),
+        (2.0, -25.0, 13.0),
+        (-3.0, 30.0, -30.0),
+        (1.0, 5.0, 7.5),
+    ] {
+        let d = c.delta(
+            f64::to_radians(aoa),
+            f64::to_radians(al),
+            f64::to_radians(be),
+            0.5,
+        );
+        assert!(d.iter().all(|x| x.abs() < 1e-9), "{d:?}");
+    }
+}
+
+#[test]
+fn a_table_correction_interpolates_scales_and_refuses_bad_grids() {
+    let m = model();
+    let mut rows = grid();
+    for r in &mut rows {
+        r.X_N += 1.0 + 0.1 * r.aoa_deg;
+    }
+    let c = TableCorrection::new(&rows, &m, -0.8).unwrap();
+    let d = c.delta(f64::to_radians(1.5), 0.0, 0.0, 0.5);
+    assert!((d[0] - 1.15).abs() < 1e-9, "{d:?}");
+    // Twice the speed, four times the load; outside the grid, the edge.
+    let d = c.delta(f64::to_radians(1.5), 0.0, 0.0, 1.0);
+    assert!((d[0] - 4.6).abs() < 1e-9);
+    let d = c.delta(f64::to_radians(10.0), 0.0, 0.0, 0.5);
+    assert!((d[0] - 1.6).abs() < 1e-9);
+    let mut missing = grid();
+    missing.pop();
+    assert!(matches!(
+        TableCorrection::new(&missing, &m, -0.8),
+        Err(TableError::Grid(_))
+    ));
+    let mut twice = grid();
+    twice[1] = twice[0];
+    match TableCorrection::new(&twice, &m, -0.8) {
+        Err(TableError::Grid(msg)) => assert!(msg.contains("no row for"), "{msg}"),
+        other => panic!("{other:?}"),
+    }
+    let mut speeds = grid();
+    speeds[3].speed_m_s = 1.0;
+    assert!(matches!(
+        TableCorrection::new(&speeds, &m, -0.8),
+        Err(TableError::Grid(_))
+    ));
+    assert!(TableCorrection::new(&[], &m, -0.8).is_err());
+}
+
+proptest::proptest! {
+    /// The loads are physical: computed about two reference points (with
+    /// each point's own velocity), the forces agree and the moments differ
+    /// by the lever of the force. Quasi-steady and potential loads alike.
+    #[test]
+    fn loads_do_not_depend_on_the_reference_point(
+        u in 0.1..1.5f64, v in -0.3..0.3f64, w in -0.3..0.3f64,
+        p in -0.5..0.5f64, q in -0.5..0.5f64, r in -0.5..0.5f64,
+        a in -0.4..0.4f64, b in -0.4..0.4f64, xb in -1.4..-0.2f64,
+    ) {
+        let xa = -0.8;
+        let (ma, mb) = (
+            SlenderBodyModel::new(HullParams::default(), 1025.0, xa),
+            SlenderBodyModel::new(HullParams::default(), 1025.0, xb),
+        );
+        let fa = Flow { velocity: [u, v, w], rates: [p, q, r] };
+        let d = [xb - xa, 0.0, 0.0];
+        let fb = Flow { velocity: fa.at(d), rates: [p, q, r] };
+        let pose = hugmb_hydro::BowPose::new(Attitude::new(a, b), 0.0);
+        let pairs = [
+            (ma.quasi_steady(&fa, &pose), mb.quasi_steady(&fb, &pose)),
+            (ma.potential(&fa), mb.potential(&fb)),
+        ];
+        for (la, lb) in pairs {
+            let f = la.force;
+            for k in 0..3 {
+                proptest::prop_assert!((la.force[k] - lb.force[k]).abs() < 1e-9 * (1.0 + f[k].abs()));
+            }
+            // M_b = M_a - d x F.
+            let dxf = [d[1] * f[2] - d[2] * f[1], d[2] * f[0] - d[0] * f[2], d[0] * f[1] - d[1] * f[0]];
+            for k in 0..3 {
+                let want = la.moment[k] - dxf[k];
+                proptest::prop_assert!((lb.moment[k] - want).abs() < 1e-7 * (1.0 + want.abs()), "{} {} {}", k, lb.moment[k], want);
+            }
+        }
+    }
+}

@@ -33,6 +33,9 @@
 //!   every load depends on nu_r alone), and the position rate is
 //!   R nu_r + V_c. So the state carries nu_r, which is also what a
 //!   water-track sensor measures and what the speed loop holds.
+//! * A coefficient table from CFD (`Vehicle::with_table`) adds its
+//!   difference from the default loads over its grid of AOA, alpha, beta;
+//!   sideslip and rates stay the default model's.
 //! * The propeller pushes along body x on the axis (no moment).
 //! * The actuators (bow, buoyancy engine, movable mass, propeller) are held
 //!   over a time step (zero-order hold); their own motion is rate limited
@@ -43,7 +46,7 @@
 use crate::envelope::BowCommand;
 use crate::params::{VehicleError, VehicleParams};
 use hugmb_hydro::added_mass::integrate;
-use hugmb_hydro::{BowPose, Flow, HullParams, SlenderBodyModel, volume};
+use hugmb_hydro::{BowPose, Flow, HullParams, SlenderBodyModel, TableCorrection, volume};
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
 /// The state vector: NED position (3), quaternion w x y z (4), nu (6),
@@ -129,6 +132,7 @@ pub struct Vehicle {
     pub x_b: f64,
     inertia: Matrix3<f64>,
     added: Matrix6<f64>,
+    table: Option<TableCorrection>,
 }
 
 /// The Cholesky factor L (M = L L^T) of a 6 x 6 mass matrix, in plain
@@ -250,9 +254,27 @@ impl Vehicle {
             x_b,
             inertia,
             added,
+            table: None,
         };
         v.frozen(&Actuators::default())?;
         Ok(v)
+    }
+
+    /// The vehicle with a coefficient table (CFD) correcting its default
+    /// loads: `rows` as `hugmb_hydro::table` documents them, their moments
+    /// about the axis point at mid-length. The table sets the steady,
+    /// zero-sideslip loads over its grid of AOA, alpha and beta; the default
+    /// model keeps sideslip and body rates (`TableCorrection`).
+    pub fn with_table(mut self, rows: &[hugmb_hydro::table::Row]) -> Result<Self, VehicleError> {
+        let c = TableCorrection::new(rows, &self.hydro, -0.5 * self.hull.length)
+            .map_err(|e| VehicleError::Table(e.to_string()))?;
+        self.table = Some(c);
+        Ok(self)
+    }
+
+    /// The table correction, if any.
+    pub fn table(&self) -> Option<&TableCorrection> {
+        self.table.as_ref()
     }
 
     /// U, the bow's joint, from B (body axes), m.
@@ -320,7 +342,17 @@ impl Vehicle {
             velocity: [x[7], x[8], x[9]],
             rates: [x[10], x[11], x[12]],
         };
-        let h = self.hydro.quasi_steady(&flow, &fr.bow);
+        let mut h = self.hydro.quasi_steady(&flow, &fr.bow);
+        if let Some(t) = &self.table {
+            let (u, w) = (x[7], x[9]);
+            let speed = (u * u + x[8] * x[8] + w * w).sqrt();
+            let att = fr.bow.attitude;
+            let d = t.delta(w.atan2(u), att.alpha, att.beta, speed);
+            for k in 0..3 {
+                h.force[k] += d[k];
+                h.moment[k] += d[3 + k];
+            }
+        }
         let (qw, qx, qy, qz) = (x[3], x[4], x[5], x[6]);
         let n2 = qw * qw + qx * qx + qy * qy + qz * qz;
         // Third row of R (body -> NED), for a unit quaternion.

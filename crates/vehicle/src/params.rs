@@ -48,6 +48,9 @@ pub enum VehicleError {
         /// When, s.
         t_s: f64,
     },
+    /// The coefficient table was refused.
+    #[error("{0}")]
+    Table(String),
     /// A steady state was not found.
     #[error("no steady glide found: {0}")]
     NoEquilibrium(&'static str),

@@ -490,6 +490,58 @@ fn depth_hold_learns_a_vertical_current() {
     assert!(r.max_depth_error_m < 0.5);
 }
 
+/// A coefficient table the default model wrote itself changes nothing; a
+/// table that says the bow yaws the hull harder turns it tighter.
+#[test]
+fn a_coefficient_table_corrects_the_loads() {
+    use hugmb_hydro::table::sweep;
+    let v = vehicle();
+    let about_mid = hugmb_hydro::SlenderBodyModel::new(HullParams::default(), 1025.0, -0.8);
+    let grid = |m: f64| {
+        let mut rows = sweep(
+            &about_mid,
+            &[-6.0, -3.0, 0.0, 3.0, 6.0],
+            &[-30.0, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0],
+            &[-30.0, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0],
+            0.5,
+        );
+        for r in &mut rows {
+            let bow = about_mid.loads(
+                &hugmb_hydro::Flow::steady(0.5, r.aoa_deg.to_radians(), 0.0),
+                hugmb_mechanism::Attitude::new(r.alpha_deg.to_radians(), r.beta_deg.to_radians()),
+                0.0,
+            );
+            let plain = about_mid.loads(
+                &hugmb_hydro::Flow::steady(0.5, r.aoa_deg.to_radians(), 0.0),
+                hugmb_mechanism::Attitude::ZERO,
+                0.0,
+            );
+            // Scale the bow's share of the yaw moment.
+            r.N_Nm = plain.moment[2] + m * (bow.moment[2] - plain.moment[2]);
+        }
+        rows
+    };
+    let spec = TurnSpec {
+        beta: -20f64.to_radians(),
+        duration: 150.0,
+        dt: 0.05,
+        ..TurnSpec::default()
+    };
+    let plain = turn(&v, None, &spec).unwrap();
+    let same = turn(&v.clone().with_table(&grid(1.0)).unwrap(), None, &spec).unwrap();
+    assert!(
+        (same.turning_radius_m - plain.turning_radius_m).abs() < 1e-6 * plain.turning_radius_m,
+        "{} vs {}",
+        same.turning_radius_m,
+        plain.turning_radius_m
+    );
+    let harder = turn(&v.clone().with_table(&grid(1.5)).unwrap(), None, &spec).unwrap();
+    assert!(harder.turning_radius_m < 0.9 * plain.turning_radius_m);
+    let mut bad = grid(1.0);
+    bad.pop();
+    assert!(matches!(v.with_table(&bad), Err(VehicleError::Table(_))));
+}
+
 #[test]
 fn circle_fit_recovers_a_circle() {
     let pts: Vec<(f64, f64)> = (0..50)
