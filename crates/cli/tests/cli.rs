@@ -730,7 +730,17 @@ fn vehicle_reads_a_coefficient_table() {
     let out = dir.path().to_str().unwrap();
     hugmb().args(["hydro", "--out", out]).assert().success();
     let table = dir.path().join("fig5_coefficients.csv");
-    let args = ["vehicle", "turn", "--beta", "-20", "--duration", "100", "--dt", "0.05", "--json"];
+    let args = [
+        "vehicle",
+        "turn",
+        "--beta",
+        "-20",
+        "--duration",
+        "100",
+        "--dt",
+        "0.05",
+        "--json",
+    ];
     let plain = num(&json(&args), "turning_radius_m");
     let mut with: Vec<&str> = args.to_vec();
     with.extend(["--table", table.to_str().unwrap()]);

@@ -11,6 +11,16 @@ use hugmb_vehicle::steady::steady_glide;
 use hugmb_vehicle::*;
 use proptest::prelude::*;
 
+/// A turn at `beta_deg` for `duration` s with a coarse step (tests).
+fn quick_turn(beta_deg: f64, duration: f64) -> TurnSpec {
+    TurnSpec {
+        beta: beta_deg.to_radians(),
+        duration,
+        dt: 0.05,
+        ..TurnSpec::default()
+    }
+}
+
 fn vehicle() -> Vehicle {
     Vehicle::new(HullParams::default(), 1025.0, VehicleParams::default()).unwrap()
 }
@@ -332,12 +342,7 @@ fn depth_hold_keeps_depth_and_refuses_bad_specs() {
 #[test]
 fn the_bows_alpha_holds_depth_while_beta_turns() {
     let v = vehicle();
-    let spec = TurnSpec {
-        beta: -20f64.to_radians(),
-        duration: 200.0,
-        dt: 0.05,
-        ..TurnSpec::default()
-    };
+    let spec = quick_turn(-20.0, 200.0);
     let free = turn(&v, None, &spec).unwrap();
     let held = turn(
         &v,
@@ -399,12 +404,7 @@ fn spiral_descends_on_a_circle() {
 #[test]
 fn port_and_starboard_turns_mirror() {
     let v = vehicle();
-    let spec = TurnSpec {
-        beta: -20f64.to_radians(),
-        duration: 150.0,
-        dt: 0.05,
-        ..TurnSpec::default()
-    };
+    let spec = quick_turn(-20.0, 150.0);
     let stbd = turn(&v, None, &spec).unwrap();
     let port = turn(
         &v,
@@ -431,12 +431,7 @@ fn port_and_starboard_turns_mirror() {
 #[test]
 fn a_current_carries_the_turn_without_changing_it() {
     let v = vehicle();
-    let spec = TurnSpec {
-        beta: -20f64.to_radians(),
-        duration: 150.0,
-        dt: 0.05,
-        ..TurnSpec::default()
-    };
+    let spec = quick_turn(-20.0, 150.0);
     let still = turn(&v, None, &spec).unwrap();
     let c = [0.2, -0.15, 0.0];
     let moving = turn(&v, None, &TurnSpec { current: c, ..spec }).unwrap();
@@ -521,12 +516,7 @@ fn a_coefficient_table_corrects_the_loads() {
         }
         rows
     };
-    let spec = TurnSpec {
-        beta: -20f64.to_radians(),
-        duration: 150.0,
-        dt: 0.05,
-        ..TurnSpec::default()
-    };
+    let spec = quick_turn(-20.0, 150.0);
     let plain = turn(&v, None, &spec).unwrap();
     let same = turn(&v.clone().with_table(&grid(1.0)).unwrap(), None, &spec).unwrap();
     assert!(
