@@ -15,6 +15,7 @@
 //! | [`planner`] | Sect. 4.2.1 | Phase I / II |
 //! | [`limiter`] | - | safe, rate-limited commands |
 //! | [`modes`] | Sect. 4.2, Table 6 (lost), Fig 27 | Turning, Diving, Spiraling, nine positions |
+//! | [`noise`] | - | seeded uniforms and normals for the simulated sensors |
 //! | `sim` (feature) | Sect. 4.1 | the realistic closed loop |
 //! | `emulation` (feature `sim`) | Sect. 4.2.1, Figs 23, 25, 26 | the prototype's error sources, emulated |
 
@@ -27,6 +28,7 @@ pub mod controller;
 pub mod emulation;
 pub mod limiter;
 pub mod modes;
+pub mod noise;
 pub mod planner;
 pub mod reference;
 #[cfg(feature = "sim")]

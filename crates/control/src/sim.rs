@@ -9,6 +9,7 @@
 use crate::controller::{
     AlphaBeta, Estimate, Pid, PidParams, RbfSmc, RbfSmcParams, Reference, Smc, SmcParams,
 };
+use crate::noise::Rng;
 use crate::reference::Trajectory;
 use hugmb_dynamics::sim::{State, rk4_step};
 use hugmb_dynamics::{Loads, Model};
@@ -223,23 +224,6 @@ pub struct Run {
     pub metrics: Metrics,
 }
 
-/// xorshift64* with Box-Muller normals: deterministic noise for a seed.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let v = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        ((v >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn normal(&mut self) -> f64 {
-        let (a, b) = (self.uniform(), self.uniform());
-        (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
-    }
-}
-
 struct SensorState {
     cfg: Sensor,
     bias: [f64; 2],
@@ -313,7 +297,7 @@ pub fn run<T: Trajectory>(
         cfg: cfg.sensor,
         bias: [0.0; 2],
         history: VecDeque::new(),
-        rng: Rng(cfg.sensor.seed.max(1)),
+        rng: Rng::new(cfg.sensor.seed),
     };
     let mut torque = [0.0f64; 2];
     let n = (traj.duration() / dt).round() as usize;

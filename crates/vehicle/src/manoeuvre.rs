@@ -15,6 +15,7 @@ use crate::model::{Actuators, StateVec, Vehicle, euler, state};
 use crate::params::VehicleError;
 use crate::sim::{Sample, Sim};
 use crate::steady::{SteadyGlide, steady_glide};
+use hugmb_control::noise::Rng;
 use serde::{Deserialize, Serialize};
 
 /// Autopilot gains (SI, rad).
@@ -719,42 +720,6 @@ impl DepthPilot {
     }
 }
 
-/// A reproducible standard normal sequence (xorshift64* and Box-Muller):
-/// sensor noise needs no statistics crate.
-#[derive(Clone, Copy, Debug)]
-struct Gauss {
-    state: u64,
-    spare: Option<f64>,
-}
-
-impl Gauss {
-    fn new(seed: u64) -> Self {
-        Gauss {
-            state: seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1,
-            spare: None,
-        }
-    }
-
-    fn uniform(&mut self) -> f64 {
-        self.state ^= self.state >> 12;
-        self.state ^= self.state << 25;
-        self.state ^= self.state >> 27;
-        let r = self.state.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        ((r >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-
-    fn next(&mut self) -> f64 {
-        if let Some(s) = self.spare.take() {
-            return s;
-        }
-        let (u1, u2) = (self.uniform(), self.uniform());
-        let r = (-2.0 * u1.ln()).sqrt();
-        let t = 2.0 * std::f64::consts::PI * u2;
-        self.spare = Some(r * t.sin());
-        r * t.cos()
-    }
-}
-
 /// Depth hold: the bow's alpha and the propeller hold a depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DepthHoldSpec {
@@ -864,12 +829,12 @@ pub fn depth_hold(
         });
     }
     let mut pilot = DepthPilot::new(ap, spec.depth_m);
-    let mut noise = Gauss::new(spec.seed);
+    let mut noise = Rng::new(spec.seed);
     let run = sim.run(
         spec.duration,
         spec.log_every.max(dt),
         |_, x: &StateVec, a: &Actuators| {
-            let measured = x[2] + spec.depth_noise_m * noise.next();
+            let measured = x[2] + spec.depth_noise_m * noise.normal();
             Actuators {
                 bow: BowCommand::new(pilot.alpha(x, measured, dt), 0.0, 0.0),
                 buoyancy: a.buoyancy,
