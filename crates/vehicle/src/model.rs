@@ -47,7 +47,7 @@ use crate::envelope::BowCommand;
 use crate::params::{VehicleError, VehicleParams};
 use hugmb_hydro::added_mass::integrate;
 use hugmb_hydro::{BowPose, Flow, HullParams, SlenderBodyModel, TableCorrection, volume};
-use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 
 /// The state vector: NED position (3), quaternion w x y z (4), nu (6),
 /// nu relative to the water.
@@ -193,10 +193,6 @@ impl Factor6 {
     }
 }
 
-fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -a[2], a[1], a[2], 0.0, -a[0], -a[1], a[0], 0.0)
-}
-
 impl Vehicle {
     /// Builds the vehicle from a hull (validated here), water density and
     /// parameters (validated here).
@@ -305,7 +301,7 @@ impl Vehicle {
     /// The rigid-body mass matrix about B with the centre of gravity at r_g.
     pub fn rigid_body_mass(&self, r_g: &Vector3<f64>) -> Matrix6<f64> {
         let m = self.mass;
-        let s = skew(r_g);
+        let s = r_g.cross_matrix();
         let io = self.inertia - m * s * s;
         let mut out = Matrix6::zeros();
         out.fixed_view_mut::<3, 3>(0, 0)
@@ -435,37 +431,20 @@ impl Vehicle {
 /// A state at NED position `pos` (m), Euler angles roll, pitch, yaw (rad,
 /// ZYX) and body velocity `nu`.
 pub fn state(pos: [f64; 3], euler: [f64; 3], nu: [f64; 6]) -> StateVec {
-    let (cr, sr) = ((0.5 * euler[0]).cos(), (0.5 * euler[0]).sin());
-    let (cp, sp) = ((0.5 * euler[1]).cos(), (0.5 * euler[1]).sin());
-    let (cy, sy) = ((0.5 * euler[2]).cos(), (0.5 * euler[2]).sin());
-    let q = [
-        cr * cp * cy + sr * sp * sy,
-        sr * cp * cy - cr * sp * sy,
-        cr * sp * cy + sr * cp * sy,
-        cr * cp * sy - sr * sp * cy,
-    ];
+    let q = UnitQuaternion::from_euler_angles(euler[0], euler[1], euler[2]);
     let mut x = StateVec::zeros();
-    x[0] = pos[0];
-    x[1] = pos[1];
-    x[2] = pos[2];
-    for k in 0..4 {
-        x[3 + k] = q[k];
-    }
-    for k in 0..6 {
-        x[7 + k] = nu[k];
-    }
+    x.fixed_rows_mut::<3>(0).copy_from_slice(&pos);
+    x.fixed_rows_mut::<4>(3)
+        .copy_from_slice(&[q.w, q.i, q.j, q.k]);
+    x.fixed_rows_mut::<6>(7).copy_from_slice(&nu);
     x
 }
 
 /// Euler angles (roll, pitch, yaw; ZYX) of the state's quaternion, rad.
 pub fn euler(x: &StateVec) -> [f64; 3] {
-    let n = (x[3] * x[3] + x[4] * x[4] + x[5] * x[5] + x[6] * x[6]).sqrt();
-    let (w, a, b, c) = (x[3] / n, x[4] / n, x[5] / n, x[6] / n);
-    [
-        (2.0 * (w * a + b * c)).atan2(1.0 - 2.0 * (a * a + b * b)),
-        (2.0 * (w * b - c * a)).clamp(-1.0, 1.0).asin(),
-        (2.0 * (w * c + a * b)).atan2(1.0 - 2.0 * (b * b + c * c)),
-    ]
+    let q = UnitQuaternion::from_quaternion(Quaternion::new(x[3], x[4], x[5], x[6]));
+    let (r, p, y) = q.euler_angles();
+    [r, p, y]
 }
 
 #[cfg(test)]
