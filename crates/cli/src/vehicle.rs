@@ -688,17 +688,29 @@ pub fn run_depth_hold(
     noise_m: f64,
     current: [f64; 3],
 ) -> Result<DepthHoldResult> {
-    let (v, env, ap) = setup(d)?;
+    depth_hold_on(&setup(d)?, duration, dt, depth, trim_kg, noise_m, current)
+}
+
+/// Depth hold on a vehicle already set up (the margin runs many).
+fn depth_hold_on(
+    (v, env, ap): &(Vehicle, BowEnvelope, Autopilot),
+    duration: f64,
+    dt: f64,
+    depth: f64,
+    trim_kg: f64,
+    noise_m: f64,
+    current: [f64; 3],
+) -> Result<DepthHoldResult> {
     Ok(depth_hold(
-        &v,
-        Some(&env),
+        v,
+        Some(env),
         &DepthHoldSpec {
             depth_m: depth,
             duration,
             dt,
             trim_error_kg: trim_kg,
             depth_noise_m: noise_m,
-            autopilot: ap,
+            autopilot: *ap,
             current,
             ..DepthHoldSpec::default()
         },
@@ -729,10 +741,11 @@ pub fn depth_margin(d: &VehicleDesign, duration: f64, dt: f64) -> Result<Vec<Mar
             .iter()
             .map(|c| (0.05, 0.01, *c)),
     );
+    let su = setup(d)?;
     cases
         .par_iter()
         .map(|&(t, n, c)| {
-            run_depth_hold(d, duration, dt, 10.0, t, n, [0.0, 0.0, c]).map(|r| (t, n, c, r))
+            depth_hold_on(&su, duration, dt, 10.0, t, n, [0.0, 0.0, c]).map(|r| (t, n, c, r))
         })
         .collect()
 }

@@ -187,11 +187,16 @@ impl<'a> Sim<'a> {
     pub fn sample(&self) -> Sample {
         let x = &self.x;
         let e = euler(x);
-        let ke = self
-            .vehicle
-            .frozen(&self.act)
-            .map(|fr| self.vehicle.kinetic_energy(&fr, x))
-            .unwrap_or(f64::NAN);
+        // The held values of the last step, if the actuators have not moved
+        // since (the mass matrix is not refactored for the log).
+        let ke = match &self.cache {
+            Some((a, fr)) if *a == self.act => self.vehicle.kinetic_energy(fr, x),
+            _ => self
+                .vehicle
+                .frozen(&self.act)
+                .map(|fr| self.vehicle.kinetic_energy(&fr, x))
+                .unwrap_or(f64::NAN),
+        };
         Sample {
             t_s: self.t,
             north_m: x[0],
