@@ -145,6 +145,23 @@ pub fn noise_m(s: &str) -> Result<f64, String> {
     finite(s, 0.0, 1.0, "metres")
 }
 
+/// What every vehicle run takes: the step, the current, the outputs.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// Time step, s.
+    #[arg(long, default_value = "0.02", value_parser = dt_s)]
+    pub dt: f64,
+    /// A constant current N,E,D, m/s (the water's velocity over ground).
+    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
+    pub current: [f64; 3],
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the trajectory (CSV), tables and figures here.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
 /// `vehicle turn` arguments.
 #[derive(Debug, Args)]
 pub struct TurnArgs {
@@ -163,18 +180,9 @@ pub struct TurnArgs {
     /// Simulated time, s (the second half is measured).
     #[arg(long, default_value = "300", value_parser = sim_duration_s)]
     pub duration: f64,
-    /// Time step, s.
-    #[arg(long, default_value = "0.02", value_parser = dt_s)]
-    pub dt: f64,
-    /// A constant current N,E,D, m/s (the water's velocity over ground).
-    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
-    pub current: [f64; 3],
-    /// Print JSON.
-    #[arg(long)]
-    pub json: bool,
-    /// Write the trajectory (CSV) and figures here.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    /// Step, current, output.
+    #[command(flatten)]
+    pub run: RunArgs,
 }
 
 /// `vehicle sweep` arguments.
@@ -200,18 +208,9 @@ pub struct GlideArgs {
     /// Bow alpha on the dives (the climbs use the opposite), degrees.
     #[arg(long, default_value = "3", allow_hyphen_values = true, value_parser = angle_deg)]
     pub bow_alpha: f64,
-    /// Time step, s.
-    #[arg(long, default_value = "0.02", value_parser = dt_s)]
-    pub dt: f64,
-    /// A constant current N,E,D, m/s (the water's velocity over ground).
-    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
-    pub current: [f64; 3],
-    /// Print JSON.
-    #[arg(long)]
-    pub json: bool,
-    /// Write CSV and figures here.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    /// Step, current, output.
+    #[command(flatten)]
+    pub run: RunArgs,
 }
 
 /// `vehicle spiral` arguments.
@@ -226,18 +225,9 @@ pub struct SpiralArgs {
     /// Simulated time, s.
     #[arg(long, default_value = "400", value_parser = sim_duration_s)]
     pub duration: f64,
-    /// Time step, s.
-    #[arg(long, default_value = "0.02", value_parser = dt_s)]
-    pub dt: f64,
-    /// A constant current N,E,D, m/s (the water's velocity over ground).
-    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
-    pub current: [f64; 3],
-    /// Print JSON.
-    #[arg(long)]
-    pub json: bool,
-    /// Write the trajectory (CSV) and figures here.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    /// Step, current, output.
+    #[command(flatten)]
+    pub run: RunArgs,
 }
 
 /// `vehicle depth-hold` arguments.
@@ -246,9 +236,6 @@ pub struct DepthHoldArgs {
     /// Simulated time, s (the paper: 1200).
     #[arg(long, default_value = "1200", value_parser = sim_duration_s)]
     pub duration: f64,
-    /// Time step, s.
-    #[arg(long, default_value = "0.02", value_parser = dt_s)]
-    pub dt: f64,
     /// The depth to hold, m.
     #[arg(long, default_value = "10", value_parser = depth_m)]
     pub depth: f64,
@@ -261,15 +248,9 @@ pub struct DepthHoldArgs {
     /// Run a grid of mistrims (0 to 0.2 kg), sensor noises (0 to 3 cm) and vertical currents (+-5 cm/s) instead: how far the 0.1 m band holds.
     #[arg(long)]
     pub margin: bool,
-    /// A constant current N,E,D, m/s (the water's velocity over ground).
-    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true, value_parser = current_m_s)]
-    pub current: [f64; 3],
-    /// Print JSON.
-    #[arg(long)]
-    pub json: bool,
-    /// Write the trajectory (CSV) and figures here.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    /// Step, current, output.
+    #[command(flatten)]
+    pub run: RunArgs,
 }
 
 /// `hull` arguments.

@@ -866,17 +866,17 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                     alpha: t.alpha.to_radians(),
                     speed: t.speed,
                     duration: t.duration,
-                    dt: t.dt,
+                    dt: t.run.dt,
                     hold_depth: t.hold_depth,
                     autopilot: ap,
-                    current: t.current,
+                    current: t.run.current,
                     ..TurnSpec::default()
                 },
             )?;
-            if let Some(dir) = &t.out {
+            if let Some(dir) = &t.run.out {
                 write_run(dir, "vehicle_turn", "Steady turn", &r.samples)?;
             }
-            if t.json {
+            if t.run.json {
                 return print_json(&json!({
                     "turning_radius_m": r.turning_radius_m,
                     "turning_radius_body_lengths": r.turning_radius_body_lengths,
@@ -918,8 +918,8 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             }
         }
         VehicleCommand::Glide(g) => {
-            let st = glide_study(d, g.bow_alpha, g.dt, g.current)?;
-            if let Some(dir) = &g.out {
+            let st = glide_study(d, g.bow_alpha, g.run.dt, g.run.current)?;
+            if let Some(dir) = &g.run.out {
                 write_glide(dir, &st)?;
             }
             let steepest = st
@@ -927,7 +927,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 .iter()
                 .map(|p| p.dive.pitch_deg.abs())
                 .fold(0.0, f64::max);
-            if g.json {
+            if g.run.json {
                 return print_json(&json!({
                     "without_bow": st.plain, "with_bow": st.bow, "steady_dive_vs_alpha": st.curve,
                     "ballast_bg_sensitivity": st.sensitivity.iter().map(|(bg, c)| json!({"ballast_bg_m": bg, "steady_dive_vs_alpha": c})).collect::<Vec<_>>(),
@@ -942,11 +942,11 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             outln!("{}", sensitivity_table(&st).render());
         }
         VehicleCommand::Spiral(s) => {
-            let r = run_spiral(d, s.alpha, s.beta, s.duration, s.dt, s.current)?;
-            if let Some(dir) = &s.out {
+            let r = run_spiral(d, s.alpha, s.beta, s.duration, s.run.dt, s.run.current)?;
+            if let Some(dir) = &s.run.out {
                 write_run(dir, "vehicle_spiral", "Spiral", &r.samples)?;
             }
-            if s.json {
+            if s.run.json {
                 return print_json(&json!({ "spiral": r }));
             }
             out!("{}", spiral_table(&r).render());
@@ -963,15 +963,15 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             out!("{}", stability_table(&runs).render());
         }
         VehicleCommand::DepthHold(dh) if dh.margin => {
-            let cases = depth_margin(d, dh.duration, dh.dt)?;
+            let cases = depth_margin(d, dh.duration, dh.run.dt)?;
             let t = margin_table(&cases, dh.duration);
-            if let Some(dir) = &dh.out {
+            if let Some(dir) = &dh.run.out {
                 ensure_dir(dir)?;
                 t.write_csv(&dir.join("vehicle_depth_hold_margin.csv"))?;
             }
-            if dh.json {
+            if dh.run.json {
                 return print_json(&json!({
-                    "duration_s": dh.duration, "dt_s": dh.dt,
+                    "duration_s": dh.duration, "dt_s": dh.run.dt,
                     "cases": cases.iter().map(|(t, n, c, r)| json!({
                         "trim_error_kg": t, "depth_noise_m": n, "current_down_m_s": c,
                         "max_depth_error_m": r.max_depth_error_m,
@@ -987,18 +987,18 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             let r = run_depth_hold(
                 d,
                 dh.duration,
-                dh.dt,
+                dh.run.dt,
                 dh.depth,
                 dh.trim_error,
                 dh.noise,
-                dh.current,
+                dh.run.current,
             )?;
-            if let Some(dir) = &dh.out {
+            if let Some(dir) = &dh.run.out {
                 write_depth(dir, &r, dh.duration)?;
             }
-            if dh.json {
+            if dh.run.json {
                 return print_json(&json!({
-                    "duration_s": dh.duration, "dt_s": dh.dt, "depth_m": dh.depth,
+                    "duration_s": dh.duration, "dt_s": dh.run.dt, "depth_m": dh.depth,
                     "max_depth_error_m": r.max_depth_error_m, "depth_hold": r,
                     "paper_band_m": pp::DEPTH_BAND_M,
                 }));
