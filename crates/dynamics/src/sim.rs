@@ -135,16 +135,15 @@ impl Default for AdaptiveOptions {
     }
 }
 
-/// Integrates with adaptive Dormand-Prince 5(4), returning the accepted steps.
-pub fn simulate_adaptive<I: Inputs>(
-    model: &Model,
-    inputs: &I,
-    start: State,
-    t_end: f64,
-    opts: &AdaptiveOptions,
-) -> Result<Vec<State>, KinematicsError> {
-    const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
-    const A: [[f64; 6]; 7] = [
+/// The Dormand-Prince 5(4) tableau (Dormand and Prince 1980): the nodes C,
+/// the stage matrix A (row i for stage i), the fifth-order weights B5 (the
+/// solution) and the fourth-order weights B4 (the error estimate). Shared by
+/// every adaptive integrator of the project (hugmb-vehicle's too).
+pub mod dormand_prince {
+    /// Nodes.
+    pub const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
+    /// Stage matrix.
+    pub const A: [[f64; 6]; 7] = [
         [0.0; 6],
         [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
         [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
@@ -174,7 +173,8 @@ pub fn simulate_adaptive<I: Inputs>(
             11.0 / 84.0,
         ],
     ];
-    const B5: [f64; 7] = [
+    /// Fifth-order weights.
+    pub const B5: [f64; 7] = [
         35.0 / 384.0,
         0.0,
         500.0 / 1113.0,
@@ -183,7 +183,8 @@ pub fn simulate_adaptive<I: Inputs>(
         11.0 / 84.0,
         0.0,
     ];
-    const B4: [f64; 7] = [
+    /// Fourth-order weights.
+    pub const B4: [f64; 7] = [
         5179.0 / 57600.0,
         0.0,
         7571.0 / 16695.0,
@@ -192,6 +193,17 @@ pub fn simulate_adaptive<I: Inputs>(
         187.0 / 2100.0,
         1.0 / 40.0,
     ];
+}
+
+/// Integrates with adaptive Dormand-Prince 5(4), returning the accepted steps.
+pub fn simulate_adaptive<I: Inputs>(
+    model: &Model,
+    inputs: &I,
+    start: State,
+    t_end: f64,
+    opts: &AdaptiveOptions,
+) -> Result<Vec<State>, KinematicsError> {
+    use dormand_prince::{A, B4, B5, C};
     let mut out = vec![start];
     let mut s = start;
     let mut h = opts.h0.min(t_end - start.t);

@@ -43,44 +43,7 @@ pub fn dopri(
     duration: f64,
     tol: f64,
 ) -> Option<(StateVec, AdaptiveStats)> {
-    const C: [[f64; 6]; 6] = [
-        [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-        [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-        [
-            19372.0 / 6561.0,
-            -25360.0 / 2187.0,
-            64448.0 / 6561.0,
-            -212.0 / 729.0,
-            0.0,
-            0.0,
-        ],
-        [
-            9017.0 / 3168.0,
-            -355.0 / 33.0,
-            46732.0 / 5247.0,
-            49.0 / 176.0,
-            -5103.0 / 18656.0,
-            0.0,
-        ],
-        [
-            35.0 / 384.0,
-            0.0,
-            500.0 / 1113.0,
-            125.0 / 192.0,
-            -2187.0 / 6784.0,
-            11.0 / 84.0,
-        ],
-    ];
-    const E: [f64; 7] = [
-        71.0 / 57600.0,
-        0.0,
-        -71.0 / 16695.0,
-        71.0 / 1920.0,
-        -17253.0 / 339200.0,
-        22.0 / 525.0,
-        -1.0 / 40.0,
-    ];
+    use hugmb_dynamics::sim::dormand_prince::{A, B4, B5};
     let mut x = *x0;
     let mut t = 0.0;
     let mut h = 0.01f64.min(duration);
@@ -94,21 +57,18 @@ pub fn dopri(
         }
         let h_step = h.min(duration - t);
         let mut k = [StateVec::zeros(); 7];
-        k[0] = v.derivative(fr, &x);
-        for i in 0..6 {
+        for st in 0..7 {
             let mut xi = x;
-            for j in 0..=i {
-                xi += k[j] * (C[i][j] * h_step);
+            for j in 0..st {
+                xi += k[j] * (A[st][j] * h_step);
             }
-            k[i + 1] = v.derivative(fr, &xi);
+            k[st] = v.derivative(fr, &xi);
         }
         let mut x5 = x;
-        for j in 0..6 {
-            x5 += k[j] * (C[5][j] * h_step);
-        }
         let mut err = StateVec::zeros();
         for j in 0..7 {
-            err += k[j] * (E[j] * h_step);
+            x5 += k[j] * (B5[j] * h_step);
+            err += k[j] * ((B5[j] - B4[j]) * h_step);
         }
         let mut e = 0.0f64;
         for i in 0..13 {
