@@ -49,6 +49,9 @@ pub enum Command {
     Vehicle(VehicleArgs),
     /// The whole analysis: every figure, CSV and the paper-vs-ours table in report.html.
     Report(ReportArgs),
+    /// CFD on OpenFOAM: captive tests of the hull with its deflected bow, sweeps, tables.
+    #[command(subcommand)]
+    Cfd(CfdCommand),
 }
 
 /// `vehicle` arguments.
@@ -79,6 +82,36 @@ pub enum VehicleCommand {
     DepthHold(DepthHoldArgs),
     /// Linear stability of the straight run: trim thrust and the eigenvalues of the linearised vehicle.
     Stability(StabilityArgs),
+    /// The vehicle let go with no thrust and the bow at home: a sanity check of the model.
+    Release(ReleaseArgs),
+}
+
+/// `vehicle release` arguments.
+#[derive(Debug, Args)]
+pub struct ReleaseArgs {
+    /// Initial roll, degrees.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub roll: f64,
+    /// Initial pitch, degrees.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub pitch: f64,
+    /// Initial heave velocity w, m/s (> 0: downwards).
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = heave_m_s)]
+    pub heave: f64,
+    /// Net weight in water, kg (> 0: heavy), set by the buoyancy engine.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = trim_kg)]
+    pub net_buoyancy: f64,
+    /// Simulated time, s.
+    #[arg(long, default_value = "600", value_parser = sim_duration_s)]
+    pub duration: f64,
+    /// Step, current, output.
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+/// A heave velocity in m/s, [-3, 3].
+pub fn heave_m_s(s: &str) -> Result<f64, String> {
+    finite(s, -3.0, 3.0, "m/s")
 }
 
 /// `vehicle stability` arguments.
@@ -616,4 +649,201 @@ pub struct HydroArgs {
     /// Write the table (CSV) and the Fig 5 figures here.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+}
+
+/// `cfd` commands: OpenFOAM virtual captive tests.
+#[derive(Debug, Subcommand)]
+pub enum CfdCommand {
+    /// Whether OpenFOAM is found: its version, MPI.
+    Check {
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write an OpenFOAM case of the hull with its deflected bow (or of an STL).
+    Case(CfdCaseArgs),
+    /// Run a written case (mesh, solve until the forces converge, parse the loads).
+    Run(CfdRunArgs),
+    /// Run or resume a sweep of cases from a manifest (TOML).
+    Sweep(CfdSweepArgs),
+    /// Collect a sweep's finished cases into a coefficient table (CSV).
+    Collect(CfdCollectArgs),
+    /// Write a Slurm job array (one case a task, MPI inside) and its collect step.
+    Slurm(CfdSlurmArgs),
+}
+
+/// A kinematic viscosity in m^2/s.
+pub fn viscosity(s: &str) -> Result<f64, String> {
+    let v = finite(s, 0.0, 1e-3, "m^2/s")?;
+    if v < 1e-8 {
+        return Err(format!(
+            "{v} is out of range (expected m^2/s in [1e-8, 1e-3])"
+        ));
+    }
+    Ok(v)
+}
+
+/// A density in kg/m^3.
+pub fn density(s: &str) -> Result<f64, String> {
+    finite(s, 100.0, 3000.0, "kg/m^3")
+}
+
+/// A positive length or area.
+pub fn positive(s: &str) -> Result<f64, String> {
+    let v = finite(s, 0.0, 1e3, "a positive number")?;
+    if v <= 0.0 {
+        return Err(format!(
+            "{v} is out of range (expected a number in (0, 1000])"
+        ));
+    }
+    Ok(v)
+}
+
+/// An MPI rank count.
+pub fn ranks(s: &str) -> Result<u32, String> {
+    let v: u32 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a whole number (expected 1..=1024)"))?;
+    if !(1..=1024).contains(&v) {
+        return Err(format!("{v} is out of range (expected 1..=1024)"));
+    }
+    Ok(v)
+}
+
+/// An iteration count.
+pub fn iterations(s: &str) -> Result<u32, String> {
+    let v: u32 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a whole number (expected 10..=100000)"))?;
+    if !(10..=100_000).contains(&v) {
+        return Err(format!("{v} is out of range (expected 10..=100000)"));
+    }
+    Ok(v)
+}
+
+/// A mesh level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MeshArg {
+    /// Background cell L/4 (about 1.5e5 cells).
+    Coarse,
+    /// Background cell L/(4 sqrt 2).
+    Medium,
+    /// Background cell L/8.
+    Fine,
+}
+
+/// `cfd case` arguments.
+#[derive(Debug, Args)]
+pub struct CfdCaseArgs {
+    /// Bow angle alpha, degrees.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub alpha: f64,
+    /// Bow angle beta, degrees.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub beta: f64,
+    /// Stroke of P, mm.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = stroke_mm)]
+    pub s: f64,
+    /// Angle of attack, degrees.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub aoa: f64,
+    /// Sideslip, degrees.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub sideslip: f64,
+    /// Speed through the water, m/s (the paper's CFD: 0.5).
+    #[arg(long, default_value = "0.5", value_parser = speed_m_s)]
+    pub speed: f64,
+    /// Mesh level.
+    #[arg(long, value_enum, default_value = "coarse")]
+    pub mesh: MeshArg,
+    /// Water density, kg/m^3 (default: the design's).
+    #[arg(long, value_parser = density)]
+    pub rho: Option<f64>,
+    /// Kinematic viscosity, m^2/s (default: 1.19e-6, sea water at 15 C).
+    #[arg(long, value_parser = viscosity)]
+    pub nu: Option<f64>,
+    /// A closed ASCII STL in metres (nose at the origin, axis along x) instead of the design's hull.
+    #[arg(long, value_name = "FILE", requires_all = ["length_m", "ref_area_m2"])]
+    pub stl: Option<PathBuf>,
+    /// The STL body's reference length, m.
+    #[arg(long, value_parser = positive)]
+    pub length_m: Option<f64>,
+    /// The STL body's reference area, m^2.
+    #[arg(long, value_parser = positive)]
+    pub ref_area_m2: Option<f64>,
+    /// MPI ranks the case is prepared for.
+    #[arg(long, default_value = "1", value_parser = ranks)]
+    pub np: u32,
+    /// Iteration limit.
+    #[arg(long, default_value = "1500", value_parser = iterations)]
+    pub max_iter: u32,
+    /// The case folder to write.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `cfd run` arguments.
+#[derive(Debug, Args)]
+pub struct CfdRunArgs {
+    /// The case folder (written by `hugmb cfd case`).
+    pub dir: PathBuf,
+    /// MPI ranks (1: serial).
+    #[arg(long, default_value = "1", value_parser = ranks)]
+    pub np: u32,
+    /// Iteration limit (default: the case's).
+    #[arg(long, value_parser = iterations)]
+    pub max_iter: Option<u32>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `cfd sweep` arguments.
+#[derive(Debug, Args)]
+pub struct CfdSweepArgs {
+    /// The manifest (TOML).
+    pub manifest: PathBuf,
+    /// The sweep folder (cases/ inside; resumable).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Cases (mesh groups) at once.
+    #[arg(long, default_value = "1", value_parser = ranks)]
+    pub jobs: u32,
+    /// MPI ranks per case.
+    #[arg(long, default_value = "1", value_parser = ranks)]
+    pub np: u32,
+    /// Retry cases that failed before.
+    #[arg(long)]
+    pub retry_failed: bool,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `cfd collect` arguments.
+#[derive(Debug, Args)]
+pub struct CfdCollectArgs {
+    /// The sweep folder.
+    pub dir: PathBuf,
+    /// The table to write (CSV).
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+}
+
+/// `cfd slurm` arguments.
+#[derive(Debug, Args)]
+pub struct CfdSlurmArgs {
+    /// The manifest (TOML).
+    pub manifest: PathBuf,
+    /// The folder to write the job array into.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// MPI ranks per case.
+    #[arg(long, default_value = "4", value_parser = ranks)]
+    pub np: u32,
 }

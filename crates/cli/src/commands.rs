@@ -46,6 +46,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Hydro(a) => crate::hydro::hydro(&design, &a),
         Command::Vehicle(a) => crate::vehicle::vehicle(&design, &a),
         Command::Report(a) => crate::report::report(&design, &a),
+        Command::Cfd(c) => crate::cfd::cfd(&design, &c),
         Command::Design(_) => Ok(()),
     }
 }
@@ -1081,9 +1082,13 @@ fn hull(design: &Design, a: &HullArgs) -> Result<()> {
         value: "[hull]".into(),
         allowed: e.to_string(),
     })?;
-    let mesh = hugmb_hydro::hull_mesh(&p, att, s, 200, 64);
+    let solids = hugmb_hydro::hull_solids(&p, att, s, 200, 64);
     if let Some(path) = &a.stl {
-        write_text(path, &mesh.to_stl("hugmb_hull"))?;
+        write_text(path, &hugmb_hydro::solids_to_stl(&solids))?;
+    }
+    let mut mesh = hugmb_hydro::Mesh::default();
+    for solid in solids {
+        mesh.triangles.extend(solid.mesh.triangles);
     }
     let diag: Vec<f64> = (0..6).map(|k| am[(k, k)]).collect();
     if a.json {

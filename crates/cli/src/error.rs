@@ -28,6 +28,9 @@ pub enum CliError {
     /// A vehicle simulation or its parameters.
     #[error("vehicle: {0}")]
     Vehicle(#[from] hugmb_vehicle::VehicleError),
+    /// A CFD case, run or sweep.
+    #[error("cfd: {0}")]
+    Cfd(#[from] hugmb_cfd::CfdError),
     /// The driving range.
     #[error("driving range: {0}")]
     Range(#[from] RangeError),

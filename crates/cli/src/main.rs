@@ -26,6 +26,7 @@ macro_rules! out {
 
 mod analysis;
 mod args;
+mod cfd;
 mod commands;
 mod control;
 mod error;

@@ -35,6 +35,12 @@ pub struct VehicleDesign<'a> {
 }
 
 impl<'a> VehicleDesign<'a> {
+    /// Which loads the vehicle flies on: "cfd" (a coefficient table corrects
+    /// the model) or "model" (the geometry-derived loads alone).
+    pub fn hydro_name(&self) -> &'static str {
+        if self.table.is_some() { "cfd" } else { "model" }
+    }
+
     /// The design alone (the geometry-derived loads).
     pub fn plain(design: &'a Design) -> Self {
         VehicleDesign {
@@ -961,6 +967,62 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 return print_json(&json!({ "straight_run": runs }));
             }
             out!("{}", stability_table(&runs).render());
+        }
+        VehicleCommand::Release(r) => {
+            if r.run.current != [0.0; 3] {
+                return Err(CliError::Flag {
+                    flag: "--current",
+                    value: format!("{:?}", r.run.current),
+                    allowed: "still water for a release (a constant current only carries the vehicle along)".into(),
+                });
+            }
+            let (v, _, _) = setup(d)?;
+            let res = hugmb_vehicle::manoeuvre::release(
+                &v,
+                &hugmb_vehicle::manoeuvre::ReleaseSpec {
+                    roll: r.roll.to_radians(),
+                    pitch: r.pitch.to_radians(),
+                    heave: r.heave,
+                    net_buoyancy_kg: r.net_buoyancy,
+                    duration: r.duration,
+                    dt: r.run.dt,
+                    ..Default::default()
+                },
+            )?;
+            if let Some(dir) = &r.run.out {
+                write_run(dir, "vehicle_release", "Released, no thrust", &res.samples)?;
+            }
+            if r.run.json {
+                return print_json(&json!({
+                    "horizontal_travel_m": res.horizontal_travel_m,
+                    "final_speed_m_s": res.final_speed_m_s,
+                    "final_depth_change_m": res.final_depth_change_m,
+                    "final_pitch_deg": res.final_pitch_deg,
+                    "final_roll_deg": res.final_roll_deg,
+                    "duration_s": r.duration, "hydro": vd.hydro_name(),
+                }));
+            }
+            let mut t = Table::new(
+                &format!(
+                    "Released at rest (roll {} deg, pitch {} deg, heave {} m/s, {} kg heavy), no thrust, {} s",
+                    r.roll, r.pitch, r.heave, r.net_buoyancy, r.duration
+                ),
+                &["quantity", "value", "unit"],
+            );
+            for (k, val, u) in [
+                ("horizontal travel", res.horizontal_travel_m, "m"),
+                ("final speed", res.final_speed_m_s, "m/s"),
+                (
+                    "final depth change (> 0 deeper)",
+                    res.final_depth_change_m,
+                    "m",
+                ),
+                ("final pitch", res.final_pitch_deg, "deg"),
+                ("final roll", res.final_roll_deg, "deg"),
+            ] {
+                t.row([k.to_string(), f(val, 4), u.to_string()]);
+            }
+            out!("{}", t.render());
         }
         VehicleCommand::DepthHold(dh) if dh.margin => {
             let cases = depth_margin(d, dh.duration, dh.run.dt)?;

@@ -45,8 +45,11 @@ pub fn volume(p: &HullParams) -> f64 {
         4000,
     );
     let (r, b) = (0.5 * p.diameter, 0.5 * p.wing_span);
-    let wings = 2.0 * integrate(|y| p.chord(y), r, b, 400) * p.wing_thickness;
-    let fin = p.fin_height * p.fin_chord * p.wing_thickness;
+    // Foil sections (the mesh's NACA 4-digit, t/c constant along the span):
+    // a section's area is NACA_AREA t c.
+    let tc = p.wing_thickness / p.wing_root_chord;
+    let wings = 2.0 * integrate(|y| p.chord(y).powi(2), r, b, 400) * tc * crate::mesh::NACA_AREA;
+    let fin = p.fin_height * p.fin_chord * p.wing_thickness * crate::mesh::NACA_AREA;
     body + wings + fin
 }
 

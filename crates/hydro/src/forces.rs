@@ -17,7 +17,8 @@
 //! * wing lift: each wing panel at its area centroid (quarter chord), with
 //!   the lift slope of the whole wing's aspect ratio A by Helmbold,
 //!   C_La = 2 pi A / (2 + sqrt(A^2 + 4)), capped at +-12 deg of incidence
-//!   (stall), plus induced drag C_L^2 / (pi A);
+//!   (stall), plus induced drag C_L^2 / (pi A); past stall a flat plate
+//!   (normal force C_D90 sin i, blended in between 12 and 24 deg);
 //! * the vertical tail fin: the same, with the effective aspect ratio 2h/c
 //!   (the hull acts as a reflection plane);
 //! * hull cross-flow drag (Allen-Perkins, C_dc = 1.2) in strips over the
@@ -30,7 +31,11 @@
 //! * the bow: deflected by (alpha, beta) its axis makes an incidence with the
 //!   flow; slender-body theory gives the potential normal force
 //!   rho V^2 A_base sin(d) cos(d) at the centroid of dA/dx over the bow, plus
-//!   the cross-flow drag of the bow's planform. These are the bow's terms:
+//!   the cross-flow drag of the bow's planform. The potential part is a
+//!   lift normal to the flow with the slender-body induced drag L d / 2.
+//!   The vehicle adds only what the deflection changes (the bow at its pose
+//!   less the bow at home, [`SlenderBodyModel::bow_increment`]): the hull's
+//!   strips and Munk couple already hold the straight nose. These are the bow's terms:
 //!   yaw from beta, pitch from alpha, adding linearly at small angles, as the
 //!   paper's Fig 5 finds.
 //!
@@ -149,6 +154,12 @@ const STRIPS: usize = 16;
 const STALL: f64 = 0.2094;
 /// Allen-Perkins cross-flow drag coefficient of a circular section.
 const CDC: f64 = 1.2;
+/// Normal-force coefficient of a flat plate of aspect ratio 5-10 broadside
+/// to the flow (Hoerner 1965, Fluid-Dynamic Drag, Ch. 3: 1.17 for a square
+/// plate, rising slowly with the aspect ratio).
+const CD90: f64 = 1.2;
+/// The rotation of the bow at home.
+const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// A lifting surface: area, lift slope, aspect ratio and point of action.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -333,14 +344,39 @@ impl SlenderBodyModel {
     }
 
     fn bow_loads_at(&self, f: &Flow, bow: &BowPose) -> Loads6 {
-        let rot = bow.rot;
+        self.bow_element(f, &bow.rot, bow.s)
+    }
+
+    /// What the bow's deflection adds to the straight hull's loads: the
+    /// bow's loads at its pose less those at home (alpha = beta = s = 0).
+    /// The straight hull's cross-flow strips and its added-mass (Munk)
+    /// couple already run over the whole length, nose included, so only the
+    /// deflection may add a load (issue 9: counting the home bow's
+    /// slender-body force on top of them put a net lift on the straight nose
+    /// that no theory gives, and about 40 % more destabilising yaw moment).
+    pub fn bow_increment(&self, f: &Flow, bow: &BowPose) -> Loads6 {
+        if bow.attitude == Attitude::ZERO && bow.s == 0.0 {
+            return Loads6::default();
+        }
+        let mut out = self.bow_element(f, &bow.rot, bow.s);
+        let home = self.bow_element(f, &IDENTITY, 0.0);
+        for k in 0..3 {
+            out.force[k] -= home.force[k];
+            out.moment[k] -= home.moment[k];
+        }
+        out
+    }
+
+    /// The isolated bow's loads for a bow rotated by `rot` (body
+    /// components) about U and moved by `s` along the axis.
+    fn bow_element(&self, f: &Flow, rot: &[[f64; 3]; 3], s: f64) -> Loads6 {
         let axis = [rot[0][0], rot[1][0], rot[2][0]];
         // Points of action, rotated with the bow about U and moved by s.
         let u = -self.hull.bow_length();
         let at = |x: f64| {
             let d = x - u;
             [
-                u + rot[0][0] * d + bow.s - self.x_ref,
+                u + rot[0][0] * d + s - self.x_ref,
                 rot[1][0] * d,
                 rot[2][0] * d,
             ]
@@ -351,24 +387,41 @@ impl SlenderBodyModel {
         if speed == 0.0 {
             return Loads6::default();
         }
+        let e = [v[0] / speed, v[1] / speed, v[2] / speed];
         // The bow's incidence vector is the flow's component normal to its axis.
-        let ua = (v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2]) / speed;
+        let ua = e[0] * axis[0] + e[1] * axis[1] + e[2] * axis[2];
         let normal = [
-            v[0] / speed - ua * axis[0],
-            v[1] / speed - ua * axis[1],
-            v[2] / speed - ua * axis[2],
+            e[0] - ua * axis[0],
+            e[1] - ua * axis[1],
+            e[2] - ua * axis[2],
         ];
         let sin_d = norm(normal);
         let q = 0.5 * self.rho * speed * speed;
-        // Potential (slender body) + cross-flow normal force, opposing the
-        // normal flow component.
-        let n_pot = 2.0 * q * self.bow_base_area * ua;
-        let n_cf = q * CDC * self.bow_planform * sin_d;
         let mut out = Loads6::default();
+        // Potential (slender-body) force: the lift 2 q A_base sin d cos d
+        // normal to the flow, with the slender-body induced drag L d / 2
+        // along it (Jones 1946; Katz & Plotkin 2001, Sect. 8.1.2). The
+        // normal force taken normal to the bow's axis instead (session 2)
+        // has a drag component L tan d, twice the theory's.
+        let n_pot = 2.0 * q * self.bow_base_area * ua;
+        let along = normal[0] * e[0] + normal[1] * e[1] + normal[2] * e[2];
+        let perp = [
+            normal[0] - along * e[0],
+            normal[1] - along * e[1],
+            normal[2] - along * e[2],
+        ];
+        let lift = n_pot * norm(perp);
+        let di = 0.5 * lift.abs() * sin_d.min(1.0).asin();
         out.add_at(
             p1,
-            [-n_pot * normal[0], -n_pot * normal[1], -n_pot * normal[2]],
+            [
+                -n_pot * perp[0] - di * e[0],
+                -n_pot * perp[1] - di * e[1],
+                -n_pot * perp[2] - di * e[2],
+            ],
         );
+        // Viscous cross-flow (Allen and Perkins): normal to the axis.
+        let n_cf = q * CDC * self.bow_planform * sin_d;
         out.add_at(
             p2,
             [-n_cf * normal[0], -n_cf * normal[1], -n_cf * normal[2]],
@@ -387,6 +440,16 @@ impl SlenderBodyModel {
     }
 
     /// A lifting surface's loads; `vertical`: a fin (lift along y).
+    ///
+    /// Attached flow up to the stall angle (12 deg): the lift slope, the
+    /// lift normal to the in-plane velocity and the induced drag. Past
+    /// stall the surface becomes a flat plate: its force is normal to the
+    /// plate, C_N = C_D90 sin(i) (lift C_D90 sin i cos i, drag C_D90
+    /// sin^2 i; Hoerner 1965), blended linearly with the capped attached
+    /// lift between 12 and 24 deg. Session 2 kept the capped lift normal
+    /// to the velocity at any incidence, so a wing moving broadside (a
+    /// vehicle released at rest, rolling or sinking) was pushed forward
+    /// (issue 9).
     fn surface(&self, f: &Flow, s: &Surface, vertical: bool, out: &mut Loads6) {
         let v = f.at(s.at);
         let speed = norm(v);
@@ -396,20 +459,26 @@ impl SlenderBodyModel {
         // In-plane component (x-z for a wing, x-y for the fin).
         let k = if vertical { 1 } else { 2 };
         let vp = (v[0] * v[0] + v[k] * v[k]).sqrt();
+        if vp == 0.0 {
+            return;
+        }
         let inc = v[k].atan2(v[0]);
-        let cl = s.cla * inc.clamp(-STALL, STALL);
+        let w = ((inc.abs() - STALL) / STALL).clamp(0.0, 1.0);
+        let attached = s.cla * inc.clamp(-STALL, STALL);
+        let (si, ci) = inc.sin_cos();
+        let cl = (1.0 - w) * attached + w * CD90 * si * ci;
+        let cd =
+            (1.0 - w) * attached * attached / (std::f64::consts::PI * s.ar) + w * CD90 * si * si;
         let q = 0.5 * self.rho;
         let lift = q * vp * vp * s.area * cl;
-        // Normal to the in-plane velocity, against the incidence.
+        // Lift normal to the in-plane velocity, against the incidence.
         let mut force = [0.0; 3];
-        if vp > 0.0 {
-            force[0] = lift * v[k] / vp;
-            force[k] = -lift * v[0] / vp;
-        }
-        // Induced drag along -velocity.
-        let di = q * speed * s.area * cl * cl / (std::f64::consts::PI * s.ar);
+        force[0] = lift * v[k] / vp;
+        force[k] = -lift * v[0] / vp;
+        // Drag along -velocity.
+        let d = q * speed * s.area * cd;
         for j in 0..3 {
-            force[j] -= di * v[j];
+            force[j] -= d * v[j];
         }
         out.add_at(s.at, force);
     }
@@ -417,7 +486,7 @@ impl SlenderBodyModel {
     /// The viscous and lifting loads (everything but the potential,
     /// added-mass loads): drag, wings, fin, hull cross-flow, the bow.
     pub fn quasi_steady(&self, f: &Flow, bow: &BowPose) -> Loads6 {
-        let mut out = self.bow_loads_at(f, bow);
+        let mut out = self.bow_increment(f, bow);
         let vel = f.velocity;
         let speed = norm(vel);
         if speed == 0.0 && norm(f.rates) == 0.0 {

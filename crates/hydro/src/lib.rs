@@ -11,7 +11,7 @@
 //! | module | what |
 //! |---|---|
 //! | [`hull`] | parameters (validated), Myring profiles, wing planform, tail fin, the mechanism-to-body frame map |
-//! | [`mesh`] | triangulated surface with the deflected bow, STL, enclosed volume |
+//! | [`mesh`] | the surface with the deflected bow as closed, named solids (bow, body, foil wings, fin), STL, enclosed volume, closedness check |
 //! | [`added_mass`](mod@added_mass) | strip-theory added-mass matrix, displaced volume |
 //! | [`forces`] | the geometry-derived force model with the bow's terms: quasi-steady loads, potential (Munk) loads |
 //! | [`table`] | the coefficient-table CSV, sweeps, the linear-superposition fit |
@@ -28,5 +28,7 @@ pub mod table;
 pub use added_mass::{AddedMassError, added_mass, lamb_k1, volume};
 pub use forces::{BowPose, Flow, Loads6, SlenderBodyModel};
 pub use hull::{HullError, HullParams};
-pub use mesh::{Mesh, bow_rotation_body, hull_mesh};
+pub use mesh::{
+    Mesh, MeshDefect, Part, Solid, bow_rotation_body, hull_mesh, hull_solids, solids_to_stl,
+};
 pub use table::TableCorrection;

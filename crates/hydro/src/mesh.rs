@@ -1,11 +1,30 @@
 //! A triangulated surface of the hull with the bow deflected by the
 //! mechanism (attitude alpha, beta about U and the stroke s), and its export
-//! as ASCII STL (for CAD and for CFD meshing). The bow and the fuselage are
-//! two closed shells (the real bow overlaps the fuselage under a shroud);
-//! each wing is a thin closed box.
+//! as ASCII STL (for CAD and for CFD meshing).
+//!
+//! The surface is a set of named solids, each one closed, manifold (every
+//! edge shared by exactly two triangles, in opposite directions) and free of
+//! degenerate triangles, so a mesher (snappyHexMesh) can tell inside from
+//! outside and a CFD can report the loads part by part:
+//! * `bow`: the bow of revolution from its apex to its base disc at U;
+//! * `body`: the fuselage from the front disc at U to the tail's apex (the
+//!   real bow overlaps the fuselage under a shroud; here the two solids meet
+//!   at U, and overlap where the deflected bow's base swings into the body);
+//! * `wings`: two closed foils, a symmetric NACA 4-digit section with a
+//!   closed trailing edge (thickness ratio t/c = `wing_thickness /
+//!   wing_root_chord`, constant along the span), their roots buried inside
+//!   the fuselage so the union has no gap at the junction;
+//! * `fin`: the vertical tail fin, the same section with t/c =
+//!   `wing_thickness / fin_chord`, its root buried in the tail cone.
+//!
+//! Departure from session 1's surface: that was one triangle soup in which
+//! bow and fuselage shared a ring (edges used by four faces), the wings and
+//! fin were square-edged plates, and zero-radius rings left degenerate
+//! triangles at the apexes; their edge drag dominated a first CFD of it.
 
 use crate::hull::HullParams;
 use hugmb_mechanism::{Attitude, BowRotation};
+use std::collections::HashMap;
 use std::fmt::Write as _;
 
 /// A point or vector in the body frame, m.
@@ -16,6 +35,60 @@ pub type P3 = [f64; 3];
 pub struct Mesh {
     /// Triangles, vertices counter-clockwise seen from outside.
     pub triangles: Vec<[P3; 3]>,
+}
+
+/// A part of the hull's surface (one STL solid, one CFD patch).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Part {
+    /// The movable bow.
+    Bow,
+    /// The fuselage and its tail.
+    Body,
+    /// Both wings.
+    Wings,
+    /// The vertical tail fin.
+    Fin,
+}
+
+impl Part {
+    /// The part's name in STL files and CFD patches.
+    pub fn name(self) -> &'static str {
+        match self {
+            Part::Bow => "bow",
+            Part::Body => "body",
+            Part::Wings => "wings",
+            Part::Fin => "fin",
+        }
+    }
+}
+
+/// A named, closed part of the surface.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solid {
+    /// Which part.
+    pub part: Part,
+    /// Its closed surface (one or more closed shells).
+    pub mesh: Mesh,
+}
+
+/// What makes a surface unfit for a mesher.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MeshDefect {
+    /// An edge not shared by exactly two triangles in opposite directions.
+    #[error(
+        "edge {a:?} - {b:?} is used {count} times (a closed manifold uses each edge twice, once each way)"
+    )]
+    OpenOrNonManifold {
+        /// One end.
+        a: P3,
+        /// The other end.
+        b: P3,
+        /// How often the edge occurs (either direction).
+        count: usize,
+    },
+    /// A triangle of (nearly) zero area.
+    #[error("triangle {0} has zero area")]
+    Degenerate(usize),
 }
 
 /// The mechanism-to-body rotation applied to the bow (z0 -> x, x0 -> -y,
@@ -49,7 +122,12 @@ fn ring(p: &HullParams, xi: f64, n: usize) -> Vec<P3> {
         .collect()
 }
 
-fn shell(p: &HullParams, from: f64, to: f64, nx: usize, nt: usize) -> Mesh {
+/// Below this radius a station is an apex (a single vertex), m.
+const APEX: f64 = 1e-9;
+
+/// The closed solid of revolution between stations `from` and `to` (m from
+/// the nose): a zero-radius end becomes an apex, any other end a flat disc.
+fn revolved(p: &HullParams, from: f64, to: f64, nx: usize, nt: usize) -> Mesh {
     let mut m = Mesh::default();
     // Cosine spacing: fine near the ends, where the profile curves.
     let st: Vec<f64> = (0..=nx)
@@ -57,8 +135,12 @@ fn shell(p: &HullParams, from: f64, to: f64, nx: usize, nt: usize) -> Mesh {
             from + (to - from) * 0.5 * (1.0 - (std::f64::consts::PI * k as f64 / nx as f64).cos())
         })
         .collect();
+    let (lo, hi) = (
+        usize::from(p.radius(st[0]) < APEX),
+        nx - usize::from(p.radius(st[nx]) < APEX),
+    );
     let rings: Vec<Vec<P3>> = st.iter().map(|&x| ring(p, x, nt)).collect();
-    for k in 0..nx {
+    for k in lo..hi {
         for j in 0..nt {
             let (a, b) = (rings[k][j], rings[k][(j + 1) % nt]);
             let (c, d) = (rings[k + 1][j], rings[k + 1][(j + 1) % nt]);
@@ -66,116 +148,203 @@ fn shell(p: &HullParams, from: f64, to: f64, nx: usize, nt: usize) -> Mesh {
             m.triangles.push([b, c, d]);
         }
     }
-    // Close open ends with fans (a ring of zero radius gives degenerate,
-    // harmless triangles).
-    for (k, front) in [(0usize, true), (nx, false)] {
-        let centre = [-st[k], 0.0, 0.0];
-        if p.radius(st[k]) > 0.0 {
-            for j in 0..nt {
-                let (a, b) = (rings[k][j], rings[k][(j + 1) % nt]);
-                m.triangles.push(if front {
-                    [centre, a, b]
-                } else {
-                    [centre, b, a]
-                });
+    // Each end: a fan to the apex (zero radius) or to the disc's centre.
+    for (k, end, front) in [(lo, 0usize, true), (hi, nx, false)] {
+        let centre = [-st[end], 0.0, 0.0];
+        for j in 0..nt {
+            let (a, b) = (rings[k][j], rings[k][(j + 1) % nt]);
+            m.triangles.push(if front {
+                [centre, a, b]
+            } else {
+                [centre, b, a]
+            });
+        }
+    }
+    m
+}
+
+/// Half-thickness of the symmetric NACA 4-digit section with a closed
+/// trailing edge, per unit chord, at chordwise fraction `x` (thickness
+/// ratio `t`; Abbott & von Doenhoff 1959, Sect. 6.4, with the last
+/// coefficient -0.1036 that closes the trailing edge).
+pub fn naca_half_thickness(t: f64, x: f64) -> f64 {
+    5.0 * t
+        * (0.2969 * x.max(0.0).sqrt() - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x
+            - 0.1036 * x * x * x * x)
+}
+
+/// The area of that section per thickness and chord: the integral of twice
+/// the half-thickness over the chord, 10 (0.2969 (2/3) - 0.1260 / 2 -
+/// 0.3516 / 3 + 0.2843 / 4 - 0.1036 / 5) = 0.68085.
+pub const NACA_AREA: f64 = 0.68085;
+
+/// A closed foil: sections along `span` (each a leading-edge x, a chord and
+/// the section's span coordinate), built by `place(x, thickness, span)`.
+fn foil(
+    sections: &[(f64, f64, f64)],
+    t: f64,
+    nc: usize,
+    place: impl Fn(f64, f64, f64) -> P3,
+) -> Mesh {
+    let xs: Vec<f64> = (0..=nc)
+        .map(|i| 0.5 * (1.0 - (std::f64::consts::PI * i as f64 / nc as f64).cos()))
+        .collect();
+    // A section's loop: upper LE..TE, then lower back towards the LE.
+    let lp = |&(le, c, y): &(f64, f64, f64)| -> Vec<P3> {
+        let up = xs
+            .iter()
+            .map(|&x| place(le - x * c, -naca_half_thickness(t, x) * c, y));
+        let low = xs[1..nc]
+            .iter()
+            .rev()
+            .map(|&x| place(le - x * c, naca_half_thickness(t, x) * c, y));
+        up.chain(low).collect()
+    };
+    let loops: Vec<Vec<P3>> = sections.iter().map(lp).collect();
+    let n = 2 * nc;
+    let mut m = Mesh::default();
+    for w in loops.windows(2) {
+        for k in 0..n {
+            let (a, b) = (w[0][k], w[0][(k + 1) % n]);
+            let (c, d) = (w[1][k], w[1][(k + 1) % n]);
+            m.triangles.push([a, b, c]);
+            m.triangles.push([b, d, c]);
+        }
+    }
+    // Caps: strips between the upper (index i) and lower (index n - i) sides.
+    for (l, flip) in [(&loops[0], true), (&loops[loops.len() - 1], false)] {
+        let low = |i: usize| l[(n - i) % n];
+        for i in 0..nc {
+            let (u0, u1, l0, l1) = (l[i], l[i + 1], low(i), low(i + 1));
+            let mut tris = Vec::new();
+            if i == 0 {
+                tris.push([u0, u1, l1]);
+            } else if i + 1 == nc {
+                tris.push([u0, u1, l0]);
+            } else {
+                tris.push([u0, u1, l1]);
+                tris.push([u0, l1, l0]);
+            }
+            for mut tr in tris {
+                if flip {
+                    tr.swap(1, 2);
+                }
+                m.triangles.push(tr);
             }
         }
     }
+    m.orient_outward();
     m
 }
 
-fn wing(p: &HullParams, side: f64) -> Mesh {
-    let (r, b, h) = (0.5 * p.diameter, 0.5 * p.wing_span, 0.5 * p.wing_thickness);
+/// Chordwise points on each side of a foil section.
+const CHORDWISE: usize = 24;
+
+fn wing(p: &HullParams, side: f64, ns: usize) -> Mesh {
+    let (r, b) = (0.5 * p.diameter, 0.5 * p.wing_span);
     let x0 = -p.wing_position;
-    // Planform corners: root LE, root TE, tip TE, tip LE (tip swept so the
-    // quarter-chord line is straight).
+    // Quarter-chord line straight and unswept; the root section buried at
+    // half the fuselage radius.
     let qc = x0 - 0.25 * p.wing_root_chord;
-    let tip_le = qc + 0.25 * p.wing_tip_chord;
-    let pts = [
-        [x0, side * r],
-        [x0 - p.wing_root_chord, side * r],
-        [tip_le - p.wing_tip_chord, side * b],
-        [tip_le, side * b],
-    ];
-    let top: Vec<P3> = pts.iter().map(|q| [q[0], q[1], -h]).collect();
-    let bot: Vec<P3> = pts.iter().map(|q| [q[0], q[1], h]).collect();
-    let mut m = Mesh::default();
-    let quad = |m: &mut Mesh, a: P3, b: P3, c: P3, d: P3| {
-        m.triangles.push([a, b, c]);
-        m.triangles.push([a, c, d]);
+    let section = |y: f64| {
+        let c = p.chord(y.clamp(r, b));
+        (qc + 0.25 * c, c, y)
     };
-    quad(&mut m, top[0], top[1], top[2], top[3]);
-    quad(&mut m, bot[3], bot[2], bot[1], bot[0]);
-    for i in 0..4 {
-        let j = (i + 1) % 4;
-        quad(&mut m, top[j], top[i], bot[i], bot[j]);
-    }
-    if side < 0.0 {
-        for t in &mut m.triangles {
-            t.swap(1, 2);
-        }
-    }
-    m
+    let mut sections = vec![section(0.5 * r)];
+    sections.extend((0..=ns).map(|k| section((r + (b - r) * k as f64 / ns as f64).min(b))));
+    let t = p.wing_thickness / p.wing_root_chord;
+    foil(&sections, t, CHORDWISE, |x, z, y| [x, side * y, z])
 }
 
-/// The vertical tail fin: a thin box standing on the hull's top (-z).
-fn fin(p: &HullParams) -> Mesh {
-    let mut m = Mesh::default();
+/// The vertical tail fin on the hull's top (-z), its root buried at half the
+/// smallest radius under its chord.
+fn fin(p: &HullParams, ns: usize) -> Mesh {
     if p.fin_height <= 0.0 {
-        return m;
+        return Mesh::default();
     }
-    let (x0, x1) = (-p.fin_position, -p.fin_position - p.fin_chord);
-    let root = -p.radius(p.fin_position + 0.5 * p.fin_chord) + 0.002;
-    let top = root - p.fin_height;
-    let h = 0.5 * p.wing_thickness;
-    // Corners on the +y side and the -y side: LE root, TE root, TE top, LE top.
-    let c = |y: f64| [[x0, y, root], [x1, y, root], [x1, y, top], [x0, y, top]];
-    let (a, b) = (c(h), c(-h));
-    let quad = |m: &mut Mesh, p: P3, q: P3, r: P3, t: P3| {
-        m.triangles.push([p, q, r]);
-        m.triangles.push([p, r, t]);
-    };
-    quad(&mut m, a[0], a[1], a[2], a[3]);
-    quad(&mut m, b[3], b[2], b[1], b[0]);
-    for i in 0..4 {
-        let j = (i + 1) % 4;
-        quad(&mut m, b[i], b[j], a[j], a[i]);
-    }
-    // Orient outward (the +y face's normal must point to +y).
-    let t = m.triangles[0];
-    let (u, v) = (
-        [t[1][0] - t[0][0], t[1][1] - t[0][1], t[1][2] - t[0][2]],
-        [t[2][0] - t[0][0], t[2][1] - t[0][1], t[2][2] - t[0][2]],
-    );
-    if u[2] * v[0] - u[0] * v[2] < 0.0 {
-        for t in &mut m.triangles {
-            t.swap(1, 2);
-        }
-    }
-    m
+    let (x0, c) = (-p.fin_position, p.fin_chord);
+    let r_min = (0..=20)
+        .map(|k| p.radius(p.fin_position + c * k as f64 / 20.0))
+        .fold(f64::INFINITY, f64::min);
+    let root = 0.5 * r_min;
+    let top = p.radius(p.fin_position + 0.5 * c) + p.fin_height;
+    let mut sections = vec![(x0, c, root)];
+    let start = (p.radius(p.fin_position + 0.5 * c)).max(root + 1e-3);
+    sections.extend((0..=ns).map(|k| (x0, c, start + (top - start) * k as f64 / ns as f64)));
+    let t = p.wing_thickness / c;
+    foil(&sections, t, CHORDWISE, |x, y, h| [x, y, -h])
 }
 
-/// The hull's surface with the bow at attitude `att` and stroke `s` (m).
-pub fn hull_mesh(p: &HullParams, att: Attitude, s: f64, nx: usize, nt: usize) -> Mesh {
+/// The hull's named solids with the bow at attitude `att` and stroke `s`
+/// (m); `nx` stations along the body, `nt` around it.
+pub fn hull_solids(p: &HullParams, att: Attitude, s: f64, nx: usize, nt: usize) -> Vec<Solid> {
     let a = p.bow_length();
-    let mut bow = shell(p, 0.0, a, nx.max(4) / 2, nt.max(8));
+    let mut bow = revolved(p, 0.0, a, (nx / 2).max(4), nt.max(8));
     let rot = bow_rotation_body(att);
     let u = [-a, 0.0, 0.0];
     for t in &mut bow.triangles {
         for v in t.iter_mut() {
             let d = [v[0] - u[0], v[1] - u[1], v[2] - u[2]];
-            let w: Vec<f64> = (0..3)
-                .map(|i| rot[i][0] * d[0] + rot[i][1] * d[1] + rot[i][2] * d[2])
-                .collect();
+            let w: [f64; 3] =
+                core::array::from_fn(|i| rot[i][0] * d[0] + rot[i][1] * d[1] + rot[i][2] * d[2]);
             *v = [u[0] + w[0] + s, u[1] + w[1], u[2] + w[2]];
         }
     }
-    let mut m = shell(p, a, p.length, nx.max(4), nt.max(8));
-    m.triangles.extend(bow.triangles);
-    m.triangles.extend(wing(p, 1.0).triangles);
-    m.triangles.extend(wing(p, -1.0).triangles);
-    m.triangles.extend(fin(p).triangles);
+    let ns = (nx / 20).max(4);
+    let mut wings = wing(p, 1.0, ns);
+    wings.triangles.extend(wing(p, -1.0, ns).triangles);
+    let mut out = vec![
+        Solid {
+            part: Part::Bow,
+            mesh: bow,
+        },
+        Solid {
+            part: Part::Body,
+            mesh: revolved(p, a, p.length, nx.max(4), nt.max(8)),
+        },
+        Solid {
+            part: Part::Wings,
+            mesh: wings,
+        },
+    ];
+    if p.fin_height > 0.0 {
+        out.push(Solid {
+            part: Part::Fin,
+            mesh: fin(p, ns),
+        });
+    }
+    out
+}
+
+/// The hull's surface as one triangle soup (all solids together).
+pub fn hull_mesh(p: &HullParams, att: Attitude, s: f64, nx: usize, nt: usize) -> Mesh {
+    let mut m = Mesh::default();
+    for solid in hull_solids(p, att, s, nx, nt) {
+        m.triangles.extend(solid.mesh.triangles);
+    }
     m
+}
+
+/// ASCII STL with one `solid NAME ... endsolid NAME` per part (snappyHexMesh
+/// reads each as a region of one surface).
+pub fn solids_to_stl(solids: &[Solid]) -> String {
+    let mut s = String::new();
+    for solid in solids {
+        s.push_str(&solid.mesh.to_stl(solid.part.name()));
+    }
+    s
+}
+
+fn sub(a: P3, b: P3) -> P3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(u: P3, v: P3) -> P3 {
+    [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ]
 }
 
 impl Mesh {
@@ -184,14 +353,7 @@ impl Mesh {
         let mut s = String::with_capacity(self.triangles.len() * 250);
         let _ = writeln!(s, "solid {name}");
         for t in &self.triangles {
-            let (a, b, c) = (t[0], t[1], t[2]);
-            let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-            let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-            let n = [
-                u[1] * v[2] - u[2] * v[1],
-                u[2] * v[0] - u[0] * v[2],
-                u[0] * v[1] - u[1] * v[0],
-            ];
+            let n = cross(sub(t[1], t[0]), sub(t[2], t[0]));
             let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt().max(1e-300);
             let _ = writeln!(
                 s,
@@ -222,5 +384,62 @@ impl Mesh {
             })
             .sum::<f64>()
             / 6.0
+    }
+
+    /// Surface area, m^2.
+    pub fn area(&self) -> f64 {
+        self.triangles
+            .iter()
+            .map(|t| {
+                let n = cross(sub(t[1], t[0]), sub(t[2], t[0]));
+                0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+            })
+            .sum()
+    }
+
+    /// Flips every triangle if the enclosed volume is negative (inward).
+    fn orient_outward(&mut self) {
+        if self.volume() < 0.0 {
+            for t in &mut self.triangles {
+                t.swap(1, 2);
+            }
+        }
+    }
+
+    /// Checks that the surface is closed and manifold (every edge used by
+    /// exactly two triangles, once in each direction; vertices are matched
+    /// to 1 nm) and has no triangle of zero area.
+    pub fn check_closed(&self) -> Result<(), MeshDefect> {
+        let key = |p: P3| p.map(|c| (c * 1e9).round() as i64);
+        // Edge (lower vertex key, higher) -> (uses low->high, uses high->low, ends).
+        type Uses = (usize, usize, P3, P3);
+        let mut edges: HashMap<([i64; 3], [i64; 3]), Uses> = HashMap::new();
+        for (i, t) in self.triangles.iter().enumerate() {
+            let n = cross(sub(t[1], t[0]), sub(t[2], t[0]));
+            if (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() < 1e-16 {
+                return Err(MeshDefect::Degenerate(i));
+            }
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let (ka, kb) = (key(a), key(b));
+                let (e, forward) = if ka < kb {
+                    ((ka, kb), true)
+                } else {
+                    ((kb, ka), false)
+                };
+                let slot = edges.entry(e).or_insert((0, 0, a, b));
+                if forward {
+                    slot.0 += 1;
+                } else {
+                    slot.1 += 1;
+                }
+            }
+        }
+        for (f, r, a, b) in edges.into_values() {
+            if f != 1 || r != 1 {
+                return Err(MeshDefect::OpenOrNonManifold { a, b, count: f + r });
+            }
+        }
+        Ok(())
     }
 }

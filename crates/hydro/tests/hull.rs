@@ -209,3 +209,69 @@ proptest! {
         }
     }
 }
+
+/// Every part is a closed manifold without degenerate triangles, with the
+/// bow at home and deflected (what snappyHexMesh needs), and encloses a
+/// positive volume.
+#[test]
+fn every_solid_is_closed_and_manifold() {
+    let p = HullParams::default();
+    for (a, b, s) in [(0.0, 0.0, 0.0), (10.0, -30.0, -0.0055), (-20.0, 20.0, 0.01)] {
+        let att = Attitude::new(f64::to_radians(a), f64::to_radians(b));
+        let solids = hugmb_hydro::hull_solids(&p, att, s, 120, 48);
+        let names: Vec<&str> = solids.iter().map(|s| s.part.name()).collect();
+        assert_eq!(names, ["bow", "body", "wings", "fin"]);
+        for solid in &solids {
+            solid
+                .mesh
+                .check_closed()
+                .unwrap_or_else(|e| panic!("{} at ({a}, {b}, {s}): {e}", solid.part.name()));
+            assert!(solid.mesh.volume() > 0.0, "{}", solid.part.name());
+        }
+        let stl = hugmb_hydro::solids_to_stl(&solids);
+        assert_eq!(stl.matches("endsolid").count(), 4);
+    }
+}
+
+/// The closedness check finds a hole: one triangle removed opens the bow.
+#[test]
+fn closedness_check_finds_a_hole() {
+    let p = HullParams::default();
+    let mut solids = hugmb_hydro::hull_solids(&p, Attitude::ZERO, 0.0, 60, 24);
+    solids[0].mesh.triangles.pop();
+    assert!(matches!(
+        solids[0].mesh.check_closed(),
+        Err(hugmb_hydro::MeshDefect::OpenOrNonManifold { count: 1, .. })
+    ));
+}
+
+/// The foil wing's thickness follows the NACA section: zero at both edges,
+/// the stated maximum near 30 % chord.
+#[test]
+fn naca_section_thickness() {
+    use hugmb_hydro::mesh::naca_half_thickness as h;
+    assert!(h(0.12, 0.0).abs() < 1e-15);
+    assert!(h(0.12, 1.0).abs() < 1e-4);
+    let max = (0..=1000)
+        .map(|i| h(0.12, i as f64 / 1000.0))
+        .fold(0.0, f64::max);
+    assert!(
+        (2.0 * max - 0.12).abs() < 1e-3,
+        "max thickness {}",
+        2.0 * max
+    );
+}
+
+/// The foil section's area factor is the integral of its thickness.
+#[test]
+fn naca_area_factor_is_the_integral() {
+    let n = 200_000;
+    let a: f64 = (0..n)
+        .map(|i| {
+            let x = (i as f64 + 0.5) / n as f64;
+            2.0 * hugmb_hydro::mesh::naca_half_thickness(1.0, x)
+        })
+        .sum::<f64>()
+        / n as f64;
+    assert!((a - hugmb_hydro::mesh::NACA_AREA).abs() < 1e-4, "{a}");
+}

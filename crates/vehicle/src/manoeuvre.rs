@@ -924,3 +924,109 @@ pub fn glide_curve(
     }
     Ok(out)
 }
+
+/// The vehicle let go with no thrust and the bow at home: the sanity
+/// instrument people use on a new model (a neutral vehicle must not swim
+/// away; a heavy one must sink, gliding only as far as its trim explains).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReleaseSpec {
+    /// Initial roll, rad.
+    pub roll: f64,
+    /// Initial pitch, rad.
+    pub pitch: f64,
+    /// Initial heave velocity w, m/s.
+    pub heave: f64,
+    /// Net weight in water, kg (> 0: heavy), set by the buoyancy engine.
+    pub net_buoyancy_kg: f64,
+    /// Run length, s.
+    pub duration: f64,
+    /// Step, s.
+    pub dt: f64,
+    /// Log interval, s.
+    pub log_every: f64,
+}
+
+impl Default for ReleaseSpec {
+    fn default() -> Self {
+        ReleaseSpec {
+            roll: 0.0,
+            pitch: 0.0,
+            heave: 0.0,
+            net_buoyancy_kg: 0.0,
+            duration: 600.0,
+            dt: 0.02,
+            log_every: 1.0,
+        }
+    }
+}
+
+/// What a released vehicle did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReleaseResult {
+    /// Horizontal distance from the release point at the end, m.
+    pub horizontal_travel_m: f64,
+    /// Speed through the water at the end, m/s.
+    pub final_speed_m_s: f64,
+    /// Depth change at the end, m (> 0: deeper).
+    pub final_depth_change_m: f64,
+    /// Pitch at the end, deg.
+    pub final_pitch_deg: f64,
+    /// Roll at the end, deg.
+    pub final_roll_deg: f64,
+    /// The log.
+    #[serde(skip)]
+    pub samples: Vec<Sample>,
+}
+
+/// Releases the vehicle at 100 m depth from rest (but for `heave`), the
+/// propeller off, the bow at home, the movable mass at trim and the
+/// buoyancy engine set for `net_buoyancy_kg`.
+pub fn release(v: &Vehicle, spec: &ReleaseSpec) -> Result<ReleaseResult, VehicleError> {
+    check_run(spec.duration, spec.dt)?;
+    for (field, value, lim) in [
+        ("roll_deg", spec.roll.to_degrees(), 90.0),
+        ("pitch_deg", spec.pitch.to_degrees(), 89.0),
+        ("heave_m_s", spec.heave, 3.0),
+    ] {
+        if !(value.abs() <= lim) {
+            return Err(VehicleError::Field {
+                field,
+                value,
+                allowed: match field {
+                    "roll_deg" => "-90 to 90 deg",
+                    "pitch_deg" => "-89 to 89 deg",
+                    _ => "-3 to 3 m/s",
+                },
+            });
+        }
+    }
+    let engine = v.params.buoyancy_max * v.rho;
+    if !(spec.net_buoyancy_kg.abs() <= engine) {
+        return Err(VehicleError::Field {
+            field: "net_buoyancy_kg",
+            value: spec.net_buoyancy_kg,
+            allowed: "within the buoyancy engine's reach (vehicle.buoyancy_max_l x density)",
+        });
+    }
+    let depth0 = 100.0;
+    let x0 = state(
+        [0.0, 0.0, depth0],
+        [spec.roll, spec.pitch, 0.0],
+        [0.0, 0.0, spec.heave, 0.0, 0.0, 0.0],
+    );
+    let act = Actuators {
+        buoyancy: -spec.net_buoyancy_kg / v.rho,
+        ..Actuators::default()
+    };
+    let mut sim = Sim::new(v, None, x0, act, spec.dt)?;
+    let log = sim.run(spec.duration, spec.log_every.max(spec.dt), |_, _, a| *a)?;
+    let last = log.last().copied().unwrap_or_else(|| sim.sample());
+    Ok(ReleaseResult {
+        horizontal_travel_m: last.north_m.hypot(last.east_m),
+        final_speed_m_s: last.speed_m_s,
+        final_depth_change_m: last.depth_m - depth0,
+        final_pitch_deg: last.pitch_deg,
+        final_roll_deg: last.roll_deg,
+        samples: log,
+    })
+}

@@ -544,3 +544,107 @@ fn circle_fit_recovers_a_circle() {
     assert!((cx - 3.0).abs() < 1e-9 && (cy + 1.0).abs() < 1e-9 && (r - 2.5).abs() < 1e-9);
     assert!(fit_circle(&pts[..2]).is_none());
 }
+
+/// Released neutral with 10 deg of roll and no thrust, the vehicle rolls
+/// back and stays where it was let go: no wing may push it forward (issue
+/// 9: capped lift kept normal to the velocity at any incidence rectified
+/// the roll oscillation into about 9 m of travel in 600 s).
+#[test]
+fn released_neutral_with_roll_stays_put() {
+    let r = release(
+        &vehicle(),
+        &ReleaseSpec {
+            roll: 10f64.to_radians(),
+            dt: 0.05,
+            ..ReleaseSpec::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        r.horizontal_travel_m < 0.2,
+        "travelled {} m",
+        r.horizontal_travel_m
+    );
+    assert!(r.final_roll_deg.abs() < 1.0, "roll {}", r.final_roll_deg);
+    assert!(
+        r.final_depth_change_m.abs() < 0.2,
+        "depth {}",
+        r.final_depth_change_m
+    );
+}
+
+/// Released heavy and level, the vehicle sinks nearly level. It may glide
+/// only the way its trim pitches it (a plate pitched nose-down sinking
+/// broadside drifts forward, one pitched nose-up drifts back), and slowly:
+/// session 2's wings crept forward at 0.03 m/s pitched 12 deg nose-up
+/// (issue 9).
+#[test]
+fn released_heavy_sinks_without_swimming() {
+    for net in [0.05, 0.1, 0.2] {
+        let r = release(
+            &vehicle(),
+            &ReleaseSpec {
+                net_buoyancy_kg: net,
+                duration: 300.0,
+                dt: 0.05,
+                ..ReleaseSpec::default()
+            },
+        )
+        .unwrap();
+        let last = r.samples.last().unwrap();
+        assert!(
+            r.final_depth_change_m > 5.0,
+            "{net} kg sank {} m",
+            r.final_depth_change_m
+        );
+        assert!(
+            r.final_pitch_deg.abs() < 2.0,
+            "{net} kg pitch {}",
+            r.final_pitch_deg
+        );
+        assert!(
+            last.u_m_s * r.final_pitch_deg <= 0.0,
+            "{net} kg: u = {} m/s at pitch {} deg (forward while nose-up)",
+            last.u_m_s,
+            r.final_pitch_deg
+        );
+        assert!(
+            r.horizontal_travel_m < 0.25 * r.final_depth_change_m,
+            "{net} kg travelled {} m while sinking {} m",
+            r.horizontal_travel_m,
+            r.final_depth_change_m
+        );
+    }
+}
+
+/// Bad release inputs are refused, naming the field.
+#[test]
+fn release_refuses_bad_input() {
+    let v = vehicle();
+    for (spec, field) in [
+        (
+            ReleaseSpec {
+                roll: f64::NAN,
+                ..ReleaseSpec::default()
+            },
+            "roll_deg",
+        ),
+        (
+            ReleaseSpec {
+                net_buoyancy_kg: 50.0,
+                ..ReleaseSpec::default()
+            },
+            "net_buoyancy_kg",
+        ),
+        (
+            ReleaseSpec {
+                duration: -1.0,
+                ..ReleaseSpec::default()
+            },
+            "duration_s",
+        ),
+    ] {
+        let e = release(&v, &spec).unwrap_err().to_string();
+        assert!(e.contains(field), "{e}");
+    }
+}

@@ -1,0 +1,625 @@
+//! The case writer: a complete OpenFOAM v1912 case (blockMesh background,
+//! surfaceFeatureExtract, snappyHexMesh with prism layers, steady simpleFoam
+//! with k-omega SST, the paper's turbulence model in Sect. 2.1) for the hull
+//! with its bow deflected by (alpha, beta, s), or for any closed STL.
+//!
+//! Frames: the surface is written in the vehicle's body axes (x forward, y
+//! starboard, z down; nose at the origin, the tail at x = -L), so the
+//! `forces` function objects report X, Y, Z and K, M, N in the body frame
+//! directly, about the reference point on the axis (`x_ref`, by default
+//! mid-length, where `hugmb hydro` tables put their moments). The vehicle
+//! moves at (u, v, w) = V (cos a cos b, sin b, sin a cos b) through still
+//! water (a: angle of attack, b: sideslip), so the water's velocity relative
+//! to the body, the far-field value, is -(u, v, w). Every outer face of the
+//! background block is one far-field patch with freestream conditions, so
+//! the inflow direction alone sets the angles and the mesh is reused across
+//! angles of attack and sideslip (and speeds).
+//!
+//! Mesh levels (background cell h, surface levels on it): `coarse` h = L/4,
+//! `medium` h = L/(4 sqrt 2), `fine` h = L/8, all with the body at level 5,
+//! wings and fin at level 6, distance bands at levels 4 and 3, a wake box at
+//! level 2 and three prism layers: one refinement ratio sqrt(2) between
+//! levels (Celik et al. 2008 ask for more than 1.3). The box reaches 3 L
+//! upstream, 6 L downstream and 2 L to the sides (the setup measured on these
+//! machines, shared notes), shifted by a fraction of a cell so that no cell
+//! face lies on the axis or a wing's surface.
+
+use crate::error::CfdError;
+use crate::template::render;
+use hugmb_hydro::{HullParams, Mesh, hull_solids};
+use hugmb_mechanism::Attitude;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+macro_rules! tpl {
+    ($name:literal) => {
+        ($name, include_str!(concat!("../templates/", $name)))
+    };
+}
+
+const BLOCK: (&str, &str) = tpl!("blockMeshDict");
+const FEATURES: (&str, &str) = tpl!("surfaceFeatureExtractDict");
+const SNAPPY: (&str, &str) = tpl!("snappyHexMeshDict");
+const CONTROL: (&str, &str) = tpl!("controlDict");
+const FORCES: (&str, &str) = tpl!("forces.fo");
+const SCHEMES: (&str, &str) = tpl!("fvSchemes");
+const SOLUTION: (&str, &str) = tpl!("fvSolution");
+const DECOMPOSE: (&str, &str) = tpl!("decomposeParDict");
+const TRANSPORT: (&str, &str) = tpl!("transportProperties");
+const TURBULENCE: (&str, &str) = tpl!("turbulenceProperties");
+/// The initial fields (name, template).
+pub(crate) const FIELDS: [(&str, &str); 5] =
+    [tpl!("U"), tpl!("p"), tpl!("k"), tpl!("omega"), tpl!("nut")];
+
+/// Mesh resolution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, PartialOrd, Ord)]
+#[serde(rename_all = "lowercase")]
+pub enum MeshLevel {
+    /// Background cell L/4 (about 1.5e5 cells for the default hull).
+    Coarse,
+    /// Background cell L/(4 sqrt 2).
+    Medium,
+    /// Background cell L/8.
+    Fine,
+}
+
+impl MeshLevel {
+    /// Parses `coarse`, `medium` or `fine`.
+    pub fn parse(s: &str) -> Result<Self, CfdError> {
+        match s {
+            "coarse" => Ok(MeshLevel::Coarse),
+            "medium" => Ok(MeshLevel::Medium),
+            "fine" => Ok(MeshLevel::Fine),
+            _ => Err(CfdError::invalid("mesh", s, "coarse, medium or fine")),
+        }
+    }
+
+    /// The level's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            MeshLevel::Coarse => "coarse",
+            MeshLevel::Medium => "medium",
+            MeshLevel::Fine => "fine",
+        }
+    }
+
+    /// Background cell size over the body length.
+    pub fn background_over_length(self) -> f64 {
+        match self {
+            MeshLevel::Coarse => 0.25,
+            MeshLevel::Medium => 0.25 / std::f64::consts::SQRT_2,
+            MeshLevel::Fine => 0.125,
+        }
+    }
+}
+
+/// The body: its surface as named closed solids, and its reference values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// The STL text (one solid per part).
+    pub stl: String,
+    /// The parts (solid names = wall patches).
+    pub parts: Vec<String>,
+    /// Reference length (the body length), m.
+    pub length: f64,
+    /// Reference area for coefficients, m^2.
+    pub ref_area: f64,
+    /// Reference point on the axis (body x), m.
+    pub x_ref: f64,
+    /// Bounding box (min, max), m.
+    pub bounds: ([f64; 3], [f64; 3]),
+}
+
+fn bounds_of(meshes: &[&Mesh]) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for m in meshes {
+        for t in &m.triangles {
+            for v in t {
+                for k in 0..3 {
+                    lo[k] = lo[k].min(v[k]);
+                    hi[k] = hi[k].max(v[k]);
+                }
+            }
+        }
+    }
+    (lo, hi)
+}
+
+impl Body {
+    /// The design's hull with the bow at `att` and stroke `s` (m); reference
+    /// area the frontal area pi D^2 / 4, reference point at mid-length.
+    pub fn from_hull(hull: &HullParams, att: Attitude, s: f64) -> Self {
+        let solids = hull_solids(hull, att, s, 200, 64);
+        let meshes: Vec<&Mesh> = solids.iter().map(|s| &s.mesh).collect();
+        Body {
+            stl: hugmb_hydro::solids_to_stl(&solids),
+            parts: solids.iter().map(|s| s.part.name().to_string()).collect(),
+            length: hull.length,
+            ref_area: std::f64::consts::PI * 0.25 * hull.diameter * hull.diameter,
+            x_ref: -0.5 * hull.length,
+            bounds: bounds_of(&meshes),
+        }
+    }
+
+    /// Any closed ASCII STL (one or more named solids) in metres, nose at the
+    /// origin, axis along -x from it (the body frame; an STL with its axis
+    /// along +x is mirrored onto it), with its reference length and area;
+    /// reference point at mid-length.
+    pub fn from_stl(path: &Path, length: f64, ref_area: f64) -> Result<Self, CfdError> {
+        if !(length > 0.0 && length.is_finite()) {
+            return Err(CfdError::invalid(
+                "--length-m",
+                length,
+                "a finite length > 0",
+            ));
+        }
+        if !(ref_area > 0.0 && ref_area.is_finite()) {
+            return Err(CfdError::invalid(
+                "--ref-area-m2",
+                ref_area,
+                "a finite area > 0",
+            ));
+        }
+        let text = std::fs::read_to_string(path).map_err(|e| CfdError::io(path, e))?;
+        let surf = |what: String| CfdError::Surface {
+            path: path.display().to_string(),
+            what,
+        };
+        let mut solids = parse_ascii_stl(&text).map_err(surf)?;
+        let (lo, hi) = bounds_of(&solids.iter().map(|s| &s.1).collect::<Vec<_>>());
+        if hi[0] - lo[0] <= 0.0 {
+            return Err(surf("the surface has no extent along x".into()));
+        }
+        // Axis along +x: mirror x (and y, to keep a right-handed frame).
+        if lo[0] >= -1e-6 * length && hi[0] > 0.0 {
+            for (_, m) in &mut solids {
+                for t in &mut m.triangles {
+                    for v in t.iter_mut() {
+                        v[0] = -v[0];
+                        v[1] = -v[1];
+                    }
+                }
+            }
+        }
+        for (name, m) in &solids {
+            m.check_closed()
+                .map_err(|e| surf(format!("solid {name}: {e}")))?;
+            if m.volume().abs() <= 0.0 {
+                return Err(surf(format!("solid {name} encloses no volume")));
+            }
+        }
+        let meshes: Vec<&Mesh> = solids.iter().map(|s| &s.1).collect();
+        let bounds = bounds_of(&meshes);
+        let mut stl = String::new();
+        for (name, m) in &solids {
+            stl.push_str(&m.to_stl(name));
+        }
+        Ok(Body {
+            stl,
+            parts: solids.iter().map(|s| s.0.clone()).collect(),
+            length,
+            ref_area,
+            x_ref: -0.5 * length,
+            bounds,
+        })
+    }
+}
+
+/// Reads an ASCII STL into (solid name, triangles); unnamed solids are
+/// called `body`, `body2`, ...
+pub fn parse_ascii_stl(text: &str) -> Result<Vec<(String, Mesh)>, String> {
+    let mut out: Vec<(String, Mesh)> = Vec::new();
+    let mut cur: Option<(String, Mesh)> = None;
+    let mut verts: Vec<[f64; 3]> = Vec::new();
+    for (ln, line) in text.lines().enumerate() {
+        let mut w = line.split_whitespace();
+        match w.next() {
+            Some("solid") => {
+                let name: String = w
+                    .next()
+                    .map(|s| {
+                        s.chars()
+                            .filter(|c| c.is_ascii_alphanumeric() || *c == '_')
+                            .collect()
+                    })
+                    .filter(|s: &String| !s.is_empty())
+                    .unwrap_or_else(|| {
+                        if out.is_empty() {
+                            "body".into()
+                        } else {
+                            format!("body{}", out.len() + 1)
+                        }
+                    });
+                cur = Some((name, Mesh::default()));
+            }
+            Some("vertex") => {
+                let v: Vec<f64> = w.filter_map(|s| s.parse().ok()).collect();
+                if v.len() != 3 || v.iter().any(|x| !x.is_finite()) {
+                    return Err(format!(
+                        "line {}: a vertex needs three finite numbers",
+                        ln + 1
+                    ));
+                }
+                verts.push([v[0], v[1], v[2]]);
+            }
+            Some("endloop") => {
+                if verts.len() != 3 {
+                    return Err(format!("line {}: a facet needs three vertices", ln + 1));
+                }
+                let c = cur
+                    .as_mut()
+                    .ok_or_else(|| format!("line {}: a facet outside a solid", ln + 1))?;
+                c.1.triangles.push([verts[0], verts[1], verts[2]]);
+                verts.clear();
+            }
+            Some("endsolid") => {
+                if let Some(c) = cur.take() {
+                    out.push(c);
+                }
+            }
+            _ => {}
+        }
+    }
+    if let Some(c) = cur.take() {
+        out.push(c);
+    }
+    if out.iter().all(|s| s.1.triangles.is_empty()) {
+        return Err("no triangles (an ASCII STL is expected: solid / facet / vertex)".into());
+    }
+    out.retain(|s| !s.1.triangles.is_empty());
+    Ok(out)
+}
+
+/// The flow of one case.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Inflow {
+    /// Speed through the water, m/s.
+    pub speed: f64,
+    /// Angle of attack, rad.
+    pub aoa: f64,
+    /// Sideslip, rad.
+    pub sideslip: f64,
+}
+
+impl Inflow {
+    /// The water's velocity relative to the body, body axes, m/s.
+    pub fn water_velocity(&self) -> [f64; 3] {
+        let (a, b, v) = (self.aoa, self.sideslip, self.speed);
+        [-v * a.cos() * b.cos(), -v * b.sin(), -v * a.sin() * b.cos()]
+    }
+
+    /// The unit vector along which drag acts (the water's velocity relative
+    /// to the body, against the body's motion), body axes.
+    pub fn drag_direction(&self) -> [f64; 3] {
+        let w = self.water_velocity();
+        let s = self.speed.max(f64::MIN_POSITIVE);
+        [w[0] / s, w[1] / s, w[2] / s]
+    }
+}
+
+/// Everything a case is made of.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseSpec {
+    /// The body.
+    pub body: Body,
+    /// The flow.
+    pub inflow: Inflow,
+    /// Water density, kg/m^3.
+    pub rho: f64,
+    /// Kinematic viscosity, m^2/s.
+    pub nu: f64,
+    /// Mesh resolution.
+    pub mesh: MeshLevel,
+    /// Iteration limit.
+    pub max_iter: u32,
+    /// MPI ranks the case is decomposed for (1: serial).
+    pub np: u32,
+}
+
+/// What the runner needs to know of a case (written beside it as
+/// [`INFO_FILE`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CaseInfo {
+    /// The flow.
+    pub inflow: Inflow,
+    /// Water density, kg/m^3.
+    pub rho: f64,
+    /// Kinematic viscosity, m^2/s.
+    pub nu: f64,
+    /// Mesh level.
+    pub mesh: MeshLevel,
+    /// Reference length, m.
+    pub length: f64,
+    /// Reference area, m^2.
+    pub ref_area: f64,
+    /// Reference point on the axis (body x), m.
+    pub x_ref: f64,
+    /// Wall patches.
+    pub parts: Vec<String>,
+    /// MPI ranks the case is decomposed for.
+    pub np: u32,
+    /// Iteration limit.
+    pub max_iter: u32,
+}
+
+/// The file beside a case that holds its [`CaseInfo`].
+pub const INFO_FILE: &str = "hugmb-case.json";
+
+/// Default iteration limit of a case.
+pub const DEFAULT_MAX_ITER: u32 = 1500;
+
+impl CaseSpec {
+    /// Checks every value, naming the field.
+    pub fn validate(&self) -> Result<(), CfdError> {
+        let i = &self.inflow;
+        if !(i.speed > 0.0 && i.speed <= 20.0) {
+            return Err(CfdError::invalid(
+                "speed_m_s",
+                i.speed,
+                "0 < speed <= 20 m/s",
+            ));
+        }
+        if !(i.aoa.abs() <= 45f64.to_radians()) {
+            return Err(CfdError::invalid(
+                "aoa_deg",
+                i.aoa.to_degrees(),
+                "-45 to 45 deg",
+            ));
+        }
+        if !(i.sideslip.abs() <= 45f64.to_radians()) {
+            return Err(CfdError::invalid(
+                "sideslip_deg",
+                i.sideslip.to_degrees(),
+                "-45 to 45 deg",
+            ));
+        }
+        if !(self.rho > 100.0 && self.rho < 3000.0) {
+            return Err(CfdError::invalid(
+                "rho",
+                self.rho,
+                "100 < rho < 3000 kg/m^3",
+            ));
+        }
+        if !(self.nu > 1e-8 && self.nu < 1e-3) {
+            return Err(CfdError::invalid("nu", self.nu, "1e-8 < nu < 1e-3 m^2/s"));
+        }
+        if !(10..=100_000).contains(&self.max_iter) {
+            return Err(CfdError::invalid("max_iter", self.max_iter, "10 to 100000"));
+        }
+        if !(1..=1024).contains(&self.np) {
+            return Err(CfdError::invalid("np", self.np, "1 to 1024 ranks"));
+        }
+        Ok(())
+    }
+
+    /// The summary the runner reads back.
+    pub fn info(&self) -> CaseInfo {
+        CaseInfo {
+            inflow: self.inflow,
+            rho: self.rho,
+            nu: self.nu,
+            mesh: self.mesh,
+            length: self.body.length,
+            ref_area: self.body.ref_area,
+            x_ref: self.body.x_ref,
+            parts: self.body.parts.clone(),
+            np: self.np,
+            max_iter: self.max_iter,
+        }
+    }
+
+    /// Inlet turbulence: 1 % intensity and nut/nu = 10 (k, omega).
+    pub fn turbulence(&self) -> (f64, f64) {
+        let k = 1.5 * (0.01 * self.inflow.speed).powi(2);
+        (k, k / (10.0 * self.nu))
+    }
+
+    /// The case's text files, (relative path, content), in writing order.
+    pub fn files(&self) -> Result<Vec<(PathBuf, String)>, CfdError> {
+        self.validate()?;
+        let b = &self.body;
+        let l = b.length;
+        let h = self.mesh.background_over_length() * l;
+        let (lo, hi) = b.bounds;
+        // The box: 3 L upstream, 6 L downstream, 2 L sideways, a whole
+        // number of cells, shifted off the axis by 0.3 h.
+        let cells = |len: f64| (len / h).ceil().max(1.0);
+        let nx = cells(hi[0] - lo[0] + 9.0 * l);
+        let nyz = cells(4.0 * l + (hi[1] - lo[1]).max(hi[2] - lo[2]));
+        let xmax = hi[0] + 3.0 * l + 0.3 * h;
+        let xmin = xmax - nx * h;
+        let ymin = -0.5 * nyz * h - 0.3 * h;
+        let zmin = ymin;
+        let (ymax, zmax) = (ymin + nyz * h, zmin + nyz * h);
+        let n = |x: f64| format!("{}", x as u64);
+        let g = |x: f64| format!("{x:.6}");
+        let block = render(
+            BLOCK.0,
+            BLOCK.1,
+            &[
+                ("xmin", g(xmin)),
+                ("xmax", g(xmax)),
+                ("ymin", g(ymin)),
+                ("ymax", g(ymax)),
+                ("zmin", g(zmin)),
+                ("zmax", g(zmax)),
+                ("nx", n(nx)),
+                ("ny", n(nyz)),
+                ("nz", n(nyz)),
+            ],
+        )?;
+        let appendage = |p: &str| p == "wings" || p == "fin";
+        let (body_level, app_level) = (5, 6);
+        let mut regions = String::new();
+        let mut levels = String::new();
+        let mut layers = String::new();
+        for p in &b.parts {
+            regions.push_str(&format!("            {p} {{ name {p}; }}\n"));
+            let lv = if appendage(p) { app_level } else { body_level };
+            levels.push_str(&format!(
+                "                {p} {{ level ({lv} {lv}); patchInfo {{ type wall; }} }}\n"
+            ));
+            layers.push_str(&format!("        {p} {{ nSurfaceLayers 3; }}\n"));
+        }
+        let snappy = render(
+            SNAPPY.0,
+            SNAPPY.1,
+            &[
+                ("level", self.mesh.name().into()),
+                ("h", g(h)),
+                ("body_level", body_level.to_string()),
+                ("app_level", app_level.to_string()),
+                ("layers", "3".into()),
+                ("regions", regions.trim_end().into()),
+                ("surface_levels", levels.trim_end().into()),
+                ("layer_spec", layers.trim_end().into()),
+                ("wake_xmin", g(lo[0] - 1.5 * l)),
+                ("wake_xmax", g(hi[0] + 0.1 * l)),
+                ("wake_ymin", g(lo[1] - 0.1 * l)),
+                ("wake_ymax", g(hi[1] + 0.1 * l)),
+                ("wake_zmin", g(lo[2] - 0.1 * l)),
+                ("wake_zmax", g(hi[2] + 0.1 * l)),
+                ("d1", g(0.0375 * l)),
+                ("dist_level1", "4".into()),
+                ("d2", g(0.156 * l)),
+                ("dist_level2", "3".into()),
+                ("wake_level", "2".into()),
+                // A point in the water, upstream and off every face.
+                ("loc_x", g(hi[0] + 1.013 * l + 0.137 * h)),
+                ("loc_y", g(0.311 * l + 0.071 * h)),
+                ("loc_z", g(0.297 * l + 0.037 * h)),
+            ],
+        )?;
+        let walls = b.parts.join("|");
+        let fo = |name: &str, patches: &str| {
+            render(
+                FORCES.0,
+                FORCES.1,
+                &[
+                    ("name", name.to_string()),
+                    ("patches", patches.to_string()),
+                    ("rho", g(self.rho)),
+                    ("cofr_x", g(b.x_ref)),
+                ],
+            )
+        };
+        let mut force_functions = fo("forces", &b.parts.join(" "))?;
+        for p in &b.parts {
+            force_functions.push_str(&fo(&format!("forces_{p}"), p)?);
+        }
+        let control = render(
+            CONTROL.0,
+            CONTROL.1,
+            &[
+                ("max_iter", self.max_iter.to_string()),
+                ("write_interval", "100".into()),
+                ("force_functions", force_functions.trim_end().into()),
+            ],
+        )?;
+        let mut files = vec![
+            (PathBuf::from("system/blockMeshDict"), block),
+            (
+                PathBuf::from("system/surfaceFeatureExtractDict"),
+                FEATURES.1.to_string(),
+            ),
+            (PathBuf::from("system/snappyHexMeshDict"), snappy),
+            (PathBuf::from("system/controlDict"), control),
+            (PathBuf::from("system/fvSchemes"), SCHEMES.1.to_string()),
+            (PathBuf::from("system/fvSolution"), SOLUTION.1.to_string()),
+            (
+                PathBuf::from("system/decomposeParDict"),
+                render(DECOMPOSE.0, DECOMPOSE.1, &[("np", self.np.to_string())])?,
+            ),
+            (
+                PathBuf::from("constant/transportProperties"),
+                render(
+                    TRANSPORT.0,
+                    TRANSPORT.1,
+                    &[("nu", format!("{:e}", self.nu))],
+                )?,
+            ),
+            (
+                PathBuf::from("constant/turbulenceProperties"),
+                TURBULENCE.1.to_string(),
+            ),
+            (PathBuf::from("constant/triSurface/hull.stl"), b.stl.clone()),
+        ];
+        for (name, text) in self.field_files(&walls)? {
+            files.push((PathBuf::from("0").join(name), text));
+        }
+        files.push((PathBuf::from("Allrun"), self.allrun()));
+        let info = serde_json::to_string_pretty(&self.info()).map_err(|e| CfdError::Template {
+            template: INFO_FILE.into(),
+            what: e.to_string(),
+        })?;
+        files.push((PathBuf::from(INFO_FILE), info));
+        Ok(files)
+    }
+
+    /// The initial fields (uniform), (name, text).
+    pub(crate) fn field_files(&self, walls: &str) -> Result<Vec<(&'static str, String)>, CfdError> {
+        let u = self.inflow.water_velocity();
+        let (k, omega) = self.turbulence();
+        let e = |x: f64| format!("{x:e}");
+        let values = [
+            ("ux", e(u[0])),
+            ("uy", e(u[1])),
+            ("uz", e(u[2])),
+            ("k", e(k)),
+            ("omega", e(omega)),
+            ("walls", walls.to_string()),
+        ];
+        FIELDS
+            .iter()
+            .map(|(name, t)| Ok((*name, render(name, t, &values)?)))
+            .collect()
+    }
+
+    /// The steps as a shell script, for a user who runs a case by hand (the
+    /// `hugmb cfd run` runner does the same, and judges convergence).
+    fn allrun(&self) -> String {
+        let mut s = String::from(
+            "#!/bin/sh\n# The steps of this case, as `hugmb cfd run` runs them (it also stops the\n\
+             # solver once the forces have converged). Debian's OpenFOAM needs WM_PROJECT_DIR.\n\
+             cd \"${0%/*}\" || exit 1\nexport WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}\n\
+             blockMesh > log.blockMesh 2>&1 || exit 1\n\
+             surfaceFeatureExtract > log.surfaceFeatureExtract 2>&1 || exit 1\n\
+             snappyHexMesh -overwrite > log.snappyHexMesh 2>&1 || exit 1\n\
+             checkMesh > log.checkMesh 2>&1\n",
+        );
+        if self.np > 1 {
+            s.push_str(&format!(
+                "decomposePar -force > log.decomposePar 2>&1 || exit 1\n\
+                 mpirun --allow-run-as-root -np {} simpleFoam -parallel > log.simpleFoam 2>&1 || exit 1\n\
+                 reconstructPar -latestTime > log.reconstructPar 2>&1\n",
+                self.np
+            ));
+        } else {
+            s.push_str("simpleFoam > log.simpleFoam 2>&1 || exit 1\n");
+        }
+        s
+    }
+
+    /// Writes the case into `dir` (created; existing files overwritten).
+    pub fn write(&self, dir: &Path) -> Result<(), CfdError> {
+        for (rel, text) in self.files()? {
+            let path = dir.join(&rel);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent).map_err(|e| CfdError::io(parent, e))?;
+            }
+            std::fs::write(&path, text).map_err(|e| CfdError::io(&path, e))?;
+        }
+        set_executable(&dir.join("Allrun"));
+        Ok(())
+    }
+}
+
+#[cfg(unix)]
+fn set_executable(p: &Path) {
+    use std::os::unix::fs::PermissionsExt;
+    let _ = std::fs::set_permissions(p, std::fs::Permissions::from_mode(0o755));
+}
+
+#[cfg(not(unix))]
+fn set_executable(_: &Path) {}

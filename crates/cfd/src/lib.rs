@@ -1,0 +1,34 @@
+//! # hugmb-cfd
+//!
+//! Virtual captive tests of the glider's hull with its deflected bow on
+//! OpenFOAM (v1912, Debian's `openfoam`): the paper's Sect. 2.1 computed its
+//! Fig 5 loads with Fluent and k-omega SST; this crate writes the same kind
+//! of steady RANS case from the design (or from any closed STL), runs
+//! OpenFOAM's applications as subprocesses (serial or under MPI), judges
+//! convergence from the force history, and parses the loads into SI body
+//! axes. Nothing on board depends on it.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`case`] | the case writer: body (design hull or STL), inflow, mesh levels, dictionaries from `templates/` |
+//! | [`run`] | the runner: environment, steps, logs, FATAL lines, convergence, results |
+//! | [`parse`] | OpenFOAM's output: force histories, y+, cell counts, residuals |
+//! | [`sweep`] | manifests, resumable sweeps (mesh shared, warm starts), collect, Slurm export |
+//! | [`template`] | the `{{key}}` renderer of the dictionaries |
+//!
+//! Units: SI and radians inside; the far-field velocity is the water's
+//! velocity relative to the body, -(u, v, w).
+
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+pub mod case;
+pub mod error;
+pub mod parse;
+pub mod run;
+pub mod sweep;
+pub mod template;
+
+pub use case::{Body, CaseSpec, Inflow, MeshLevel};
+pub use error::CfdError;
+pub use run::{CaseResult, RunOptions, run_case};

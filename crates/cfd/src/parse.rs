@@ -1,0 +1,205 @@
+//! OpenFOAM's output, parsed: the `forces` function object's history
+//! (v1912's `force.dat` / `moment.dat`, total, pressure and viscous columns;
+//! the older single `forces.dat` with parenthesised groups is read too),
+//! the `yPlus` function object's table, the cell count of `checkMesh`, the
+//! last initial residuals of a solver log, and the first FATAL line of a
+//! failed application.
+
+use crate::error::CfdError;
+use std::path::{Path, PathBuf};
+
+/// One iteration's total force and moment, body axes, N and N m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceSample {
+    /// Iteration (time).
+    pub iter: f64,
+    /// Total force.
+    pub force: [f64; 3],
+    /// Total moment about the case's reference point.
+    pub moment: [f64; 3],
+}
+
+fn numbers(line: &str) -> Vec<f64> {
+    line.replace(['(', ')'], " ")
+        .split_whitespace()
+        .filter_map(|s| s.parse().ok())
+        .collect()
+}
+
+fn read(path: &Path) -> Result<String, CfdError> {
+    std::fs::read_to_string(path).map_err(|e| CfdError::io(path, e))
+}
+
+/// Rows of numbers of a `.dat` file (comments skipped).
+fn rows(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
+        .map(numbers)
+        .collect()
+}
+
+/// The force history of the function object `name` in `case`, merged over
+/// the restart folders (`postProcessing/NAME/<start time>/`), later starts
+/// overriding the iterations they repeat.
+pub fn force_history(case: &Path, name: &str) -> Result<Vec<ForceSample>, CfdError> {
+    let root = case.join("postProcessing").join(name);
+    let mut starts: Vec<(f64, PathBuf)> = std::fs::read_dir(&root)
+        .map_err(|e| CfdError::io(&root, e))?
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let t: f64 = e.file_name().to_str()?.parse().ok()?;
+            Some((t, e.path()))
+        })
+        .collect();
+    starts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut out: Vec<ForceSample> = Vec::new();
+    for (_, dir) in starts {
+        let part = if dir.join("force.dat").exists() {
+            let f = rows(&read(&dir.join("force.dat"))?);
+            let m = rows(&read(&dir.join("moment.dat"))?);
+            f.iter()
+                .zip(&m)
+                .filter(|(a, b)| a.len() >= 4 && b.len() >= 4 && a[0] == b[0])
+                .map(|(a, b)| ForceSample {
+                    iter: a[0],
+                    force: [a[1], a[2], a[3]],
+                    moment: [b[1], b[2], b[3]],
+                })
+                .collect::<Vec<_>>()
+        } else if dir.join("forces.dat").exists() {
+            // time (pressure)(viscous)[(porous)] for force then moment.
+            rows(&read(&dir.join("forces.dat"))?)
+                .into_iter()
+                .filter(|r| r.len() == 13 || r.len() == 19)
+                .map(|r| {
+                    let g = (r.len() - 1) / 6;
+                    let sum = |off: usize| -> [f64; 3] {
+                        core::array::from_fn(|k| (0..g).map(|j| r[1 + off + 3 * j + k]).sum())
+                    };
+                    ForceSample {
+                        iter: r[0],
+                        force: sum(0),
+                        moment: sum(3 * g),
+                    }
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        if let Some(first) = part.first() {
+            out.retain(|s| s.iter < first.iter);
+        }
+        out.extend(part);
+    }
+    Ok(out)
+}
+
+/// y+ over the walls at the last time written: (mean of the patches'
+/// averages, largest maximum), from `postProcessing/yPlus/*/yPlus.dat`.
+pub fn yplus(case: &Path) -> Option<(f64, f64)> {
+    let root = case.join("postProcessing").join("yPlus");
+    let mut files: Vec<(f64, PathBuf)> = std::fs::read_dir(&root)
+        .ok()?
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            Some((
+                e.file_name().to_str()?.parse().ok()?,
+                e.path().join("yPlus.dat"),
+            ))
+        })
+        .collect();
+    files.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let text = std::fs::read_to_string(&files.last()?.1).ok()?;
+    // Rows: time patch min max average.
+    let parsed: Vec<(f64, f64, f64)> = text
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .filter_map(|l| {
+            let w: Vec<&str> = l.split_whitespace().collect();
+            (w.len() == 5)
+                .then(|| Some((w[0].parse().ok()?, w[3].parse().ok()?, w[4].parse().ok()?)))?
+        })
+        .collect();
+    let last = parsed.last()?.0;
+    let at: Vec<&(f64, f64, f64)> = parsed.iter().filter(|r| r.0 == last).collect();
+    let mean = at.iter().map(|r| r.2).sum::<f64>() / at.len() as f64;
+    let max = at.iter().map(|r| r.1).fold(0.0, f64::max);
+    Some((mean, max))
+}
+
+/// The cell count `checkMesh` printed.
+pub fn cells(check_mesh_log: &str) -> Option<u64> {
+    check_mesh_log
+        .lines()
+        .find(|l| l.trim_start().starts_with("cells:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|s| s.parse().ok())
+}
+
+/// The last initial residual of each solved field in a solver log.
+pub fn residuals(log: &str) -> Vec<(String, f64)> {
+    let mut out: Vec<(String, f64)> = Vec::new();
+    for l in log.lines() {
+        let Some(i) = l.find("Solving for ") else {
+            continue;
+        };
+        let rest = &l[i + 12..];
+        let field = rest.split(',').next().unwrap_or("").trim().to_string();
+        let Some(j) = rest.find("Initial residual = ") else {
+            continue;
+        };
+        let Some(v) = rest[j + 19..]
+            .split(',')
+            .next()
+            .and_then(|s| s.trim().parse::<f64>().ok())
+        else {
+            continue;
+        };
+        match out.iter_mut().find(|(f, _)| *f == field) {
+            Some(slot) => slot.1 = v,
+            None => out.push((field, v)),
+        }
+    }
+    out
+}
+
+/// The first FATAL message of a log, with the line after it (OpenFOAM puts
+/// the reason there), or None.
+pub fn fatal(log: &str) -> Option<String> {
+    let lines: Vec<&str> = log.lines().collect();
+    let i = lines.iter().position(|l| l.contains("FATAL"))?;
+    let mut msg = lines[i].trim().to_string();
+    for l in lines.iter().skip(i + 1).take(6) {
+        let t = l.trim();
+        if t.is_empty() || t.starts_with("From ") || t.starts_with("in file") {
+            continue;
+        }
+        msg.push_str(": ");
+        msg.push_str(t);
+        break;
+    }
+    Some(msg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn residuals_and_fatal() {
+        let log = "Time = 1\nsmoothSolver:  Solving for Ux, Initial residual = 0.5, Final residual = 0.01, No Iterations 2\n\
+                   GAMG:  Solving for p, Initial residual = 1, Final residual = 0.05, No Iterations 3\n\
+                   Time = 2\nsmoothSolver:  Solving for Ux, Initial residual = 0.25, Final residual = 0.01, No Iterations 2\n";
+        assert_eq!(residuals(log), vec![("Ux".into(), 0.25), ("p".into(), 1.0)]);
+        let bad =
+            "x\n--> FOAM FATAL ERROR: \n\n    cannot find file \"0/U\"\n\n    From function foo\n";
+        assert_eq!(
+            fatal(bad).unwrap(),
+            "--> FOAM FATAL ERROR:: cannot find file \"0/U\""
+        );
+        assert_eq!(
+            cells("  points: 10\n    cells:            1234\n"),
+            Some(1234)
+        );
+    }
+}

@@ -1,0 +1,487 @@
+//! The runner: OpenFOAM's applications as subprocesses, every log kept in
+//! the case (`log.<application>`), serial or decomposed (hierarchical) under
+//! `mpirun -np N`; while the solver runs, the force history is watched and,
+//! once it has converged, the solver is told to write and stop (`stopAt
+//! writeNow` in the re-read controlDict). A failing step is reported with
+//! OpenFOAM's own FATAL line.
+//!
+//! Convergence: over the last `window` iterations every component of the
+//! total force and moment, and the drag, moves by less than `tol` of its
+//! scale (its mean magnitude, but at least q A_ref for forces and q A_ref L
+//! for moments, so a component that is zero by symmetry does not demand an
+//! impossible relative accuracy), after at least `min_iter`
+//! iterations. The reported loads are the means over that window and the
+//! window's range is kept as the result's unsteadiness (`swing`). A case
+//! that reaches its iteration limit first is reported with `converged:
+//! false` and the same means and swing.
+
+use crate::case::{CaseInfo, INFO_FILE};
+use crate::error::CfdError;
+use crate::parse::{self, ForceSample};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// How to run a case.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunOptions {
+    /// MPI ranks (1: serial).
+    pub np: u32,
+    /// Iteration limit (None: the case's own).
+    pub max_iter: Option<u32>,
+    /// Convergence window, iterations.
+    pub window: usize,
+    /// Relative tolerance over the window.
+    pub tol: f64,
+    /// Fewest iterations before convergence is judged.
+    pub min_iter: usize,
+    /// How often the force history is read.
+    pub poll: Duration,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            np: 1,
+            max_iter: None,
+            window: 50,
+            tol: 0.005,
+            min_iter: 100,
+            poll: Duration::from_secs(2),
+        }
+    }
+}
+
+/// Loads on one part (or all), body axes, N and N m about the case's
+/// reference point.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
+pub struct PartLoads {
+    /// X, Y, Z, N.
+    pub force: [f64; 3],
+    /// K, M, N, N m.
+    pub moment: [f64; 3],
+}
+
+/// What a finished case gives.
+#[allow(non_snake_case)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CaseResult {
+    /// Force X, N (body axes).
+    pub Fx_N: f64,
+    /// Force Y, N.
+    pub Fy_N: f64,
+    /// Force Z, N.
+    pub Fz_N: f64,
+    /// Moment K about the reference point, N m.
+    pub Mx_Nm: f64,
+    /// Moment M, N m.
+    pub My_Nm: f64,
+    /// Moment N, N m.
+    pub Mz_Nm: f64,
+    /// Drag (the force against the body's velocity), N.
+    pub drag_N: f64,
+    /// Whether the force history converged before the iteration limit.
+    pub converged: bool,
+    /// Iterations run.
+    pub iterations: u64,
+    /// Cells of the mesh.
+    pub cells: u64,
+    /// Wall time of this run (meshing included when it meshed), s.
+    pub wall_s: f64,
+    /// Mean of the walls' average y+.
+    pub yplus_mean: f64,
+    /// Largest y+ on the walls.
+    pub yplus_max: f64,
+    /// Range of (Fx, Fy, Fz, Mx, My, Mz) over the final window.
+    pub swing: [f64; 6],
+    /// Last initial residual of each field.
+    pub residuals: Vec<(String, f64)>,
+    /// Loads part by part (same frame and point).
+    pub parts: Vec<(String, PartLoads)>,
+    /// Reference point (body x), m.
+    pub x_ref_m: f64,
+    /// MPI ranks used.
+    pub np: u32,
+    /// Whether the run started from another case's fields.
+    pub warm_start: bool,
+}
+
+/// OpenFOAM on this machine: where its applications are, and its version.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Installation {
+    /// simpleFoam's path.
+    pub simple_foam: PathBuf,
+    /// WM_PROJECT_DIR used.
+    pub project_dir: PathBuf,
+    /// The version the banner prints (e.g. "1912").
+    pub version: String,
+    /// mpirun's path, if any.
+    pub mpirun: Option<PathBuf>,
+}
+
+fn which(name: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join(name))
+        .find(|p| p.is_file())
+}
+
+fn project_dir() -> PathBuf {
+    std::env::var_os("WM_PROJECT_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("/usr/share/openfoam"))
+}
+
+/// Finds OpenFOAM (simpleFoam on PATH, its etc folder), or says why not.
+pub fn installation() -> Result<Installation, CfdError> {
+    let simple_foam =
+        which("simpleFoam").ok_or_else(|| CfdError::NoOpenFoam("no simpleFoam on PATH".into()))?;
+    let pd = project_dir();
+    if !pd.join("etc").join("controlDict").exists() {
+        return Err(CfdError::NoOpenFoam(format!(
+            "{} has no etc/controlDict (set WM_PROJECT_DIR)",
+            pd.display()
+        )));
+    }
+    let version = Command::new(&simple_foam)
+        .arg("-help")
+        .env("WM_PROJECT_DIR", &pd)
+        .output()
+        .ok()
+        .and_then(|o| {
+            // The usage line: "Using: OpenFOAM- (1912) - visit www.openfoam.com".
+            let t = String::from_utf8_lossy(&o.stdout).to_string();
+            t.lines().find_map(|l| {
+                let o = l.find("OpenFOAM")?;
+                let i = l[o..].find('(')? + o + 1;
+                let j = l[i..].find(')')? + i;
+                Some(format!("v{}", &l[i..j]))
+            })
+        })
+        .unwrap_or_else(|| "unknown".into());
+    Ok(Installation {
+        simple_foam,
+        project_dir: pd,
+        version,
+        mpirun: which("mpirun"),
+    })
+}
+
+/// Runs one application in `case`, its output into `log.<app>`.
+pub(crate) fn step(case: &Path, app: &str, args: &[&str], np: u32) -> Result<(), CfdError> {
+    let log = case.join(format!("log.{app}"));
+    let file = std::fs::File::create(&log).map_err(|e| CfdError::io(&log, e))?;
+    let err = file.try_clone().map_err(|e| CfdError::io(&log, e))?;
+    let mut cmd = mpi_command(app, args, np);
+    let status = cmd
+        .current_dir(case)
+        .stdout(Stdio::from(file))
+        .stderr(Stdio::from(err))
+        .status()
+        .map_err(|e| step_error(app, &log, format!("cannot start: {e}")))?;
+    if status.success() {
+        return Ok(());
+    }
+    let text = std::fs::read_to_string(&log).unwrap_or_default();
+    Err(step_error(
+        app,
+        &log,
+        parse::fatal(&text).unwrap_or_else(|| format!("exit status {status}")),
+    ))
+}
+
+fn step_error(app: &str, log: &Path, fatal: String) -> CfdError {
+    CfdError::Step {
+        step: app.into(),
+        log: log.to_path_buf(),
+        fatal,
+    }
+}
+
+fn mpi_command(app: &str, args: &[&str], np: u32) -> Command {
+    let mut cmd = if np > 1 {
+        let mut c = Command::new("mpirun");
+        c.args(["-np", &np.to_string(), app])
+            .args(args)
+            .arg("-parallel");
+        c
+    } else {
+        let mut c = Command::new(app);
+        c.args(args);
+        c
+    };
+    cmd.env("WM_PROJECT_DIR", project_dir())
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .stdin(Stdio::null());
+    cmd
+}
+
+/// Reads a case's [`CaseInfo`].
+pub fn case_info(case: &Path) -> Result<CaseInfo, CfdError> {
+    let p = case.join(INFO_FILE);
+    let text = std::fs::read_to_string(&p).map_err(|e| CfdError::io(&p, e))?;
+    serde_json::from_str(&text).map_err(|e| CfdError::Parse {
+        path: p,
+        what: e.to_string(),
+    })
+}
+
+/// Whether a mesh is already in the case.
+pub fn has_mesh(case: &Path) -> bool {
+    case.join("constant/polyMesh/faces").exists() && case.join("log.checkMesh").exists()
+}
+
+/// Meshes the case: blockMesh, surfaceFeatureExtract, snappyHexMesh,
+/// checkMesh. Returns the cell count.
+pub fn mesh(case: &Path) -> Result<u64, CfdError> {
+    step(case, "blockMesh", &[], 1)?;
+    step(case, "surfaceFeatureExtract", &[], 1)?;
+    step(case, "snappyHexMesh", &["-overwrite"], 1)?;
+    step(case, "checkMesh", &[], 1)?;
+    cell_count(case)
+}
+
+fn cell_count(case: &Path) -> Result<u64, CfdError> {
+    let log = case.join("log.checkMesh");
+    let text = std::fs::read_to_string(&log).map_err(|e| CfdError::io(&log, e))?;
+    parse::cells(&text).ok_or_else(|| CfdError::Parse {
+        path: log,
+        what: "no cell count".into(),
+    })
+}
+
+/// The convergence judgement over a force history (see the module docs).
+/// Returns the means and ranges over the window, if converged.
+pub fn judge(
+    hist: &[ForceSample],
+    drag_dir: [f64; 3],
+    scales: (f64, f64),
+    opts: &RunOptions,
+) -> (bool, [f64; 6], [f64; 6]) {
+    let w = opts.window.max(2);
+    let n = hist.len();
+    let tail = &hist[n.saturating_sub(w)..];
+    let comp = |s: &ForceSample, k: usize| if k < 3 { s.force[k] } else { s.moment[k - 3] };
+    let mut mean = [0.0; 6];
+    let mut range = [0.0; 6];
+    for k in 0..6 {
+        let (lo, hi, sum) = tail
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY, 0.0), |a, s| {
+                let v = comp(s, k);
+                (a.0.min(v), a.1.max(v), a.2 + v)
+            });
+        mean[k] = sum / tail.len().max(1) as f64;
+        range[k] = if tail.is_empty() {
+            f64::INFINITY
+        } else {
+            hi - lo
+        };
+    }
+    if n < opts.min_iter.max(w) {
+        return (false, mean, range);
+    }
+    let drag = |s: &ForceSample| (0..3).map(|k| s.force[k] * drag_dir[k]).sum::<f64>();
+    let (dlo, dhi, dsum) = tail
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY, 0.0), |a, s| {
+            let v = drag(s);
+            (a.0.min(v), a.1.max(v), a.2 + v)
+        });
+    let dmean = dsum / tail.len() as f64;
+    let ok_drag = dhi - dlo <= opts.tol * dmean.abs().max(scales.0);
+    let ok = (0..6).all(|k| {
+        let floor = if k < 3 { scales.0 } else { scales.1 };
+        range[k] <= opts.tol * mean[k].abs().max(floor)
+    });
+    (ok && ok_drag, mean, range)
+}
+
+fn set_stop_now(case: &Path) -> Result<(), CfdError> {
+    let p = case.join("system/controlDict");
+    let text = std::fs::read_to_string(&p).map_err(|e| CfdError::io(&p, e))?;
+    let new: String = text
+        .lines()
+        .map(|l| {
+            if l.trim_start().starts_with("stopAt") {
+                "stopAt          writeNow;".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(&p, new + "\n").map_err(|e| CfdError::io(&p, e))
+}
+
+fn set_end_time(case: &Path, max_iter: u32) -> Result<(), CfdError> {
+    let p = case.join("system/controlDict");
+    let text = std::fs::read_to_string(&p).map_err(|e| CfdError::io(&p, e))?;
+    let new: String = text
+        .lines()
+        .map(|l| {
+            let t = l.trim_start();
+            if t.starts_with("endTime") {
+                format!("endTime         {max_iter};")
+            } else if t.starts_with("stopAt") {
+                "stopAt          endTime;".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(&p, new + "\n").map_err(|e| CfdError::io(&p, e))
+}
+
+/// Runs a written case to a result: meshes it if it has no mesh, runs the
+/// solver (resuming from its latest written iteration), watches
+/// convergence, and parses the loads. `warm` records that the case's
+/// initial fields came from another case.
+pub fn run_case(case: &Path, opts: &RunOptions, warm: bool) -> Result<CaseResult, CfdError> {
+    let info = case_info(case)?;
+    installation()?;
+    let t0 = Instant::now();
+    let cells = if has_mesh(case) {
+        cell_count(case)?
+    } else {
+        mesh(case)?
+    };
+    let max_iter = opts.max_iter.unwrap_or(info.max_iter);
+    set_end_time(case, max_iter)?;
+    let np = opts.np.max(1);
+    if np > 1 {
+        let p = case.join("system/decomposeParDict");
+        let text = std::fs::read_to_string(&p).map_err(|e| CfdError::io(&p, e))?;
+        let text = text
+            .lines()
+            .map(|l| {
+                if l.starts_with("numberOfSubdomains") {
+                    format!("numberOfSubdomains {np};")
+                } else if l.starts_with("hierarchicalCoeffs") {
+                    format!("hierarchicalCoeffs {{ n ({np} 1 1); order xyz; }}")
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        std::fs::write(&p, text + "\n").map_err(|e| CfdError::io(&p, e))?;
+        if !case.join("processor0").exists() {
+            step(case, "decomposePar", &["-force"], 1)?;
+        }
+    }
+    // The solver, watched.
+    let log = case.join("log.simpleFoam");
+    let file = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&log)
+        .map_err(|e| CfdError::io(&log, e))?;
+    let err = file.try_clone().map_err(|e| CfdError::io(&log, e))?;
+    let mut child = mpi_command("simpleFoam", &[], np)
+        .current_dir(case)
+        .stdout(Stdio::from(file))
+        .stderr(Stdio::from(err))
+        .spawn()
+        .map_err(|e| step_error("simpleFoam", &log, format!("cannot start: {e}")))?;
+    let drag_dir = info.inflow.drag_direction();
+    let q = 0.5 * info.rho * info.inflow.speed * info.inflow.speed;
+    let scales = (q * info.ref_area, q * info.ref_area * info.length);
+    // OpenFOAM re-reads controlDict only when its time stamp is newer than
+    // the one it read by more than fileModificationSkew (10 s in v1912's
+    // etc/controlDict), so the stop request is written again every 15 s
+    // until the solver obeys (a restart that has already converged asks
+    // within seconds of the launch).
+    let mut stop_sent: Option<Instant> = None;
+    let status = loop {
+        if let Some(s) = child.try_wait().map_err(|e| CfdError::io(&log, e))? {
+            break s;
+        }
+        std::thread::sleep(opts.poll);
+        match stop_sent {
+            None => {
+                if let Ok(h) = parse::force_history(case, "forces")
+                    && judge(&h, drag_dir, scales, opts).0
+                {
+                    set_stop_now(case)?;
+                    stop_sent = Some(Instant::now());
+                }
+            }
+            Some(t) if t.elapsed() > Duration::from_secs(15) => {
+                set_stop_now(case)?;
+                stop_sent = Some(Instant::now());
+            }
+            Some(_) => {}
+        }
+    };
+    let text = std::fs::read_to_string(&log).unwrap_or_default();
+    if !status.success() {
+        return Err(step_error(
+            "simpleFoam",
+            &log,
+            parse::fatal(&text).unwrap_or_else(|| format!("exit status {status}")),
+        ));
+    }
+    if np > 1 {
+        step(case, "reconstructPar", &["-latestTime"], 1)?;
+    }
+    let hist = parse::force_history(case, "forces")?;
+    if hist.is_empty() {
+        return Err(CfdError::Parse {
+            path: case.join("postProcessing/forces"),
+            what: "the solver wrote no force history".into(),
+        });
+    }
+    let (converged, mean, swing) = judge(&hist, drag_dir, scales, opts);
+    let tail = &hist[hist.len().saturating_sub(opts.window.max(2))..];
+    let drag = tail
+        .iter()
+        .map(|s| (0..3).map(|k| s.force[k] * drag_dir[k]).sum::<f64>())
+        .sum::<f64>()
+        / tail.len() as f64;
+    let mut parts = Vec::new();
+    for p in &info.parts {
+        let h = parse::force_history(case, &format!("forces_{p}"))?;
+        let t = &h[h.len().saturating_sub(opts.window.max(2))..];
+        let n = t.len().max(1) as f64;
+        let mut l = PartLoads::default();
+        for s in t {
+            for k in 0..3 {
+                l.force[k] += s.force[k] / n;
+                l.moment[k] += s.moment[k] / n;
+            }
+        }
+        parts.push((p.clone(), l));
+    }
+    let (yplus_mean, yplus_max) = parse::yplus(case).unwrap_or((f64::NAN, f64::NAN));
+    if !mean.iter().all(|v| v.is_finite()) {
+        return Err(CfdError::Parse {
+            path: case.join("postProcessing/forces"),
+            what: "non-finite loads (the solution diverged)".into(),
+        });
+    }
+    Ok(CaseResult {
+        Fx_N: mean[0],
+        Fy_N: mean[1],
+        Fz_N: mean[2],
+        Mx_Nm: mean[3],
+        My_Nm: mean[4],
+        Mz_Nm: mean[5],
+        drag_N: drag,
+        converged,
+        iterations: hist.last().map_or(0, |s| s.iter as u64),
+        cells,
+        wall_s: t0.elapsed().as_secs_f64(),
+        yplus_mean,
+        yplus_max,
+        swing,
+        residuals: parse::residuals(&text),
+        parts,
+        x_ref_m: info.x_ref,
+        np,
+        warm_start: warm,
+    })
+}

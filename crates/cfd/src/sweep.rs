@@ -1,0 +1,774 @@
+//! Sweeps: a manifest (TOML) of cases over speed, angle of attack,
+//! sideslip and the bow's alpha, beta and stroke; one folder per case under
+//! `DIR/cases/`; resumable.
+//!
+//! * A finished case has `result.json`, written atomically (a temporary file
+//!   renamed), so nothing half-written counts; it is never recomputed.
+//! * An interrupted case restarts from its latest written iteration.
+//! * A failed case is recorded (`failure.txt`, with the step and OpenFOAM's
+//!   FATAL line) and the sweep goes on; a later sweep retries it only when
+//!   asked to.
+//! * Cases that share the bow's pose and the mesh level share one mesh (it
+//!   is made once and copied), and a case starts from the converged fields
+//!   of the nearest finished case of its group (in angle of attack,
+//!   sideslip and speed), with its own far-field values; the first of a
+//!   group starts from a uniform field.
+//! * `jobs` groups run at once.
+//!
+//! The manifest: an optional `[defaults]` table, a list of `[[case]]`
+//! tables and an optional `[grid]` table (lists whose product is added to
+//! the cases), each with any of `aoa_deg`, `sideslip_deg`, `alpha_deg`,
+//! `beta_deg`, `s_mm`, `speed_m_s`, `mesh`, `max_iter`. Unset: 0 for the
+//! angles and the stroke, the design's speed, `coarse`, 1500 iterations.
+
+use crate::case::{Body, CaseSpec, DEFAULT_MAX_ITER, FIELDS, Inflow, MeshLevel};
+use crate::error::CfdError;
+use crate::run::{self, CaseResult, RunOptions};
+use hugmb_hydro::HullParams;
+use hugmb_mechanism::Attitude;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// One manifest entry (every key optional).
+#[derive(Clone, Debug, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Entry {
+    /// Angle of attack, deg.
+    pub aoa_deg: Option<f64>,
+    /// Sideslip, deg.
+    pub sideslip_deg: Option<f64>,
+    /// Bow alpha, deg.
+    pub alpha_deg: Option<f64>,
+    /// Bow beta, deg.
+    pub beta_deg: Option<f64>,
+    /// Stroke, mm.
+    pub s_mm: Option<f64>,
+    /// Speed, m/s.
+    pub speed_m_s: Option<f64>,
+    /// Mesh level.
+    pub mesh: Option<MeshLevel>,
+    /// Iteration limit.
+    pub max_iter: Option<u32>,
+}
+
+/// The grid form: the product of the lists (an absent list: the default).
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Grid {
+    /// Angles of attack, deg.
+    #[serde(default)]
+    pub aoa_deg: Vec<f64>,
+    /// Sideslips, deg.
+    #[serde(default)]
+    pub sideslip_deg: Vec<f64>,
+    /// Bow alphas, deg.
+    #[serde(default)]
+    pub alpha_deg: Vec<f64>,
+    /// Bow betas, deg.
+    #[serde(default)]
+    pub beta_deg: Vec<f64>,
+    /// Strokes, mm.
+    #[serde(default)]
+    pub s_mm: Vec<f64>,
+    /// Speeds, m/s.
+    #[serde(default)]
+    pub speed_m_s: Vec<f64>,
+}
+
+/// A sweep manifest.
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Manifest {
+    /// Values for every case that does not set them.
+    #[serde(default)]
+    pub defaults: Entry,
+    /// The cases.
+    #[serde(default)]
+    pub case: Vec<Entry>,
+    /// A grid of cases.
+    pub grid: Option<Grid>,
+}
+
+/// A case with every value set.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Point {
+    /// Angle of attack, deg.
+    pub aoa_deg: f64,
+    /// Sideslip, deg.
+    pub sideslip_deg: f64,
+    /// Bow alpha, deg.
+    pub alpha_deg: f64,
+    /// Bow beta, deg.
+    pub beta_deg: f64,
+    /// Stroke, mm.
+    pub s_mm: f64,
+    /// Speed, m/s.
+    pub speed_m_s: f64,
+    /// Mesh level.
+    pub mesh: MeshLevel,
+    /// Iteration limit.
+    pub max_iter: u32,
+}
+
+impl Point {
+    /// The case's folder name (one per distinct point).
+    pub fn id(&self) -> String {
+        format!(
+            "aoa{:+.1}_ss{:+.1}_a{:+.1}_b{:+.1}_s{:+.1}_v{:.3}_{}",
+            self.aoa_deg,
+            self.sideslip_deg,
+            self.alpha_deg,
+            self.beta_deg,
+            self.s_mm,
+            self.speed_m_s,
+            self.mesh.name()
+        )
+    }
+
+    /// The geometry (bow pose and mesh level): cases that share it share a mesh.
+    pub fn geometry(&self) -> String {
+        format!(
+            "a{:+.1}_b{:+.1}_s{:+.1}_{}",
+            self.alpha_deg,
+            self.beta_deg,
+            self.s_mm,
+            self.mesh.name()
+        )
+    }
+
+    fn distance(&self, o: &Point) -> f64 {
+        (self.aoa_deg - o.aoa_deg).abs()
+            + (self.sideslip_deg - o.sideslip_deg).abs()
+            + 10.0 * (self.speed_m_s - o.speed_m_s).abs()
+    }
+}
+
+/// The file in a sweep's case folder that records its [`Point`].
+pub const POINT_FILE: &str = "hugmb-point.json";
+/// A finished case's result.
+pub const RESULT_FILE: &str = "result.json";
+/// A failed case's reason.
+pub const FAILURE_FILE: &str = "failure.txt";
+
+impl Manifest {
+    /// Reads a manifest file.
+    pub fn read(path: &Path) -> Result<Self, CfdError> {
+        let text = std::fs::read_to_string(path).map_err(|e| CfdError::io(path, e))?;
+        toml::from_str(&text).map_err(|e| CfdError::Manifest {
+            path: path.into(),
+            what: e.to_string().trim().replace('\n', " "),
+        })
+    }
+
+    /// Every case with its values resolved (defaults, then the design's
+    /// speed), duplicates removed, in the manifest's order (cases, then the
+    /// grid).
+    pub fn points(&self, design_speed: f64) -> Result<Vec<Point>, CfdError> {
+        let d = &self.defaults;
+        let resolve = |e: &Entry| -> Result<Point, CfdError> {
+            let pick = |a: Option<f64>, b: Option<f64>, c: f64| a.or(b).unwrap_or(c);
+            let p = Point {
+                aoa_deg: pick(e.aoa_deg, d.aoa_deg, 0.0),
+                sideslip_deg: pick(e.sideslip_deg, d.sideslip_deg, 0.0),
+                alpha_deg: pick(e.alpha_deg, d.alpha_deg, 0.0),
+                beta_deg: pick(e.beta_deg, d.beta_deg, 0.0),
+                s_mm: pick(e.s_mm, d.s_mm, 0.0),
+                speed_m_s: pick(e.speed_m_s, d.speed_m_s, design_speed),
+                mesh: e.mesh.or(d.mesh).unwrap_or(MeshLevel::Coarse),
+                max_iter: e.max_iter.or(d.max_iter).unwrap_or(DEFAULT_MAX_ITER),
+            };
+            for (k, v, lim) in [
+                ("aoa_deg", p.aoa_deg, 45.0),
+                ("sideslip_deg", p.sideslip_deg, 45.0),
+                ("alpha_deg", p.alpha_deg, 90.0),
+                ("beta_deg", p.beta_deg, 90.0),
+                ("s_mm", p.s_mm, 100.0),
+            ] {
+                if !(v.abs() <= lim) {
+                    return Err(CfdError::invalid(k, v, &format!("-{lim} to {lim}")));
+                }
+            }
+            if !(p.speed_m_s > 0.0 && p.speed_m_s <= 20.0) {
+                return Err(CfdError::invalid(
+                    "speed_m_s",
+                    p.speed_m_s,
+                    "0 < speed <= 20 m/s",
+                ));
+            }
+            if !(10..=100_000).contains(&p.max_iter) {
+                return Err(CfdError::invalid("max_iter", p.max_iter, "10 to 100000"));
+            }
+            Ok(p)
+        };
+        let mut entries: Vec<Entry> = self.case.clone();
+        if let Some(g) = &self.grid {
+            let l = |v: &Vec<f64>| -> Vec<Option<f64>> {
+                if v.is_empty() {
+                    vec![None]
+                } else {
+                    v.iter().map(|x| Some(*x)).collect()
+                }
+            };
+            for speed in l(&g.speed_m_s) {
+                for s in l(&g.s_mm) {
+                    for alpha in l(&g.alpha_deg) {
+                        for beta in l(&g.beta_deg) {
+                            for ss in l(&g.sideslip_deg) {
+                                for aoa in l(&g.aoa_deg) {
+                                    entries.push(Entry {
+                                        aoa_deg: aoa,
+                                        sideslip_deg: ss,
+                                        alpha_deg: alpha,
+                                        beta_deg: beta,
+                                        s_mm: s,
+                                        speed_m_s: speed,
+                                        mesh: None,
+                                        max_iter: None,
+                                    });
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        if entries.is_empty() {
+            return Err(CfdError::invalid(
+                "case",
+                "none",
+                "at least one [[case]] or a [grid]",
+            ));
+        }
+        let mut out: Vec<Point> = Vec::new();
+        for e in &entries {
+            let p = resolve(e)?;
+            if !out.iter().any(|q| q.id() == p.id()) {
+                out.push(p);
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// What a sweep needs of the design.
+#[derive(Clone, Copy, Debug)]
+pub struct Setup {
+    /// The hull.
+    pub hull: HullParams,
+    /// Water density, kg/m^3.
+    pub rho: f64,
+    /// Kinematic viscosity, m^2/s.
+    pub nu: f64,
+    /// MPI ranks per case.
+    pub np: u32,
+}
+
+impl Setup {
+    /// The case of a point.
+    pub fn spec(&self, p: &Point) -> CaseSpec {
+        let att = Attitude::new(p.alpha_deg.to_radians(), p.beta_deg.to_radians());
+        CaseSpec {
+            body: Body::from_hull(&self.hull, att, p.s_mm * 1e-3),
+            inflow: Inflow {
+                speed: p.speed_m_s,
+                aoa: p.aoa_deg.to_radians(),
+                sideslip: p.sideslip_deg.to_radians(),
+            },
+            rho: self.rho,
+            nu: self.nu,
+            mesh: p.mesh,
+            max_iter: p.max_iter,
+            np: self.np,
+        }
+    }
+}
+
+/// The state of one case folder.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CaseState {
+    /// Not written yet, or written and not finished.
+    Pending,
+    /// Finished.
+    Done(Box<CaseResult>),
+    /// Failed before (the reason).
+    Failed(String),
+}
+
+/// Reads a case folder's state.
+pub fn state(case: &Path) -> CaseState {
+    if let Ok(text) = std::fs::read_to_string(case.join(RESULT_FILE))
+        && let Ok(r) = serde_json::from_str::<CaseResult>(&text)
+    {
+        return CaseState::Done(Box::new(r));
+    }
+    match std::fs::read_to_string(case.join(FAILURE_FILE)) {
+        Ok(why) => CaseState::Failed(why.trim().to_string()),
+        Err(_) => CaseState::Pending,
+    }
+}
+
+/// Writes `text` to `path` atomically (a temporary file, then a rename).
+pub fn write_atomic(path: &Path, text: &str) -> Result<(), CfdError> {
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, text).map_err(|e| CfdError::io(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| CfdError::io(path, e))
+}
+
+/// Writes a case's result where a sweep and `collect` find it.
+pub fn record_result(case: &Path, r: &CaseResult) -> Result<(), CfdError> {
+    let text = serde_json::to_string_pretty(r).map_err(|e| CfdError::Parse {
+        path: case.join(RESULT_FILE),
+        what: e.to_string(),
+    })?;
+    write_atomic(&case.join(RESULT_FILE), &text)?;
+    let _ = std::fs::remove_file(case.join(FAILURE_FILE));
+    Ok(())
+}
+
+/// The latest written iteration folder of a case (> 0), if any.
+pub fn latest_time(case: &Path) -> Option<(f64, PathBuf)> {
+    std::fs::read_dir(case)
+        .ok()?
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let t: f64 = e.file_name().to_str()?.parse().ok()?;
+            (t > 0.0 && e.path().join("U").exists()).then(|| (t, e.path()))
+        })
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+fn copy_dir(from: &Path, to: &Path) -> Result<(), CfdError> {
+    std::fs::create_dir_all(to).map_err(|e| CfdError::io(to, e))?;
+    for e in std::fs::read_dir(from).map_err(|e| CfdError::io(from, e))? {
+        let e = e.map_err(|e| CfdError::io(from, e))?;
+        let (src, dst) = (e.path(), to.join(e.file_name()));
+        if src.is_dir() {
+            copy_dir(&src, &dst)?;
+        } else {
+            std::fs::copy(&src, &dst).map_err(|er| CfdError::io(&src, er))?;
+        }
+    }
+    Ok(())
+}
+
+/// Starts `case` from the converged fields of `source` (same mesh): each
+/// field's internal values are kept, its boundary conditions are the new
+/// case's own (its far-field velocity and turbulence).
+pub fn warm_start(case: &Path, source: &Path, spec: &CaseSpec) -> Result<bool, CfdError> {
+    let Some((_, src)) = latest_time(source) else {
+        return Ok(false);
+    };
+    let walls = spec.body.parts.join("|");
+    for (name, fresh) in spec.field_files(&walls)? {
+        let from = src.join(name);
+        let Ok(old) = std::fs::read_to_string(&from) else {
+            return Ok(false);
+        };
+        let (Some(i), Some(j)) = (old.find("boundaryField"), fresh.find("boundaryField")) else {
+            return Ok(false);
+        };
+        let text = format!("{}{}", &old[..i], &fresh[j..]);
+        let to = case.join("0").join(name);
+        std::fs::write(&to, text).map_err(|e| CfdError::io(&to, e))?;
+    }
+    debug_assert_eq!(FIELDS.len(), 5);
+    Ok(true)
+}
+
+/// What a sweep reports as it goes.
+#[derive(Clone, Debug)]
+pub enum Event {
+    /// A case begins.
+    Started {
+        /// Its id.
+        id: String,
+    },
+    /// A case is done (or was already).
+    Finished {
+        /// Its id.
+        id: String,
+        /// Whether it was computed now (false: found finished).
+        computed: bool,
+        /// Its wall time, s.
+        wall_s: f64,
+    },
+    /// A case failed.
+    Failed {
+        /// Its id.
+        id: String,
+        /// Why.
+        why: String,
+    },
+}
+
+/// How a sweep ran.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Summary {
+    /// Cases in the manifest.
+    pub cases: usize,
+    /// Finished before this sweep.
+    pub already_done: usize,
+    /// Computed now.
+    pub computed: usize,
+    /// Failed (now or before).
+    pub failed: usize,
+    /// The failed cases' ids and reasons.
+    pub failures: Vec<(String, String)>,
+}
+
+/// Options of a sweep.
+#[derive(Clone, Debug)]
+pub struct SweepOptions {
+    /// Groups at once.
+    pub jobs: usize,
+    /// The runner's options.
+    pub run: RunOptions,
+    /// Retry cases that failed before.
+    pub retry_failed: bool,
+}
+
+/// The folder of a point's case.
+pub fn case_dir(out: &Path, p: &Point) -> PathBuf {
+    out.join("cases").join(p.id())
+}
+
+/// Runs (or resumes) a sweep into `out`.
+pub fn run_sweep(
+    out: &Path,
+    points: &[Point],
+    setup: &Setup,
+    opts: &SweepOptions,
+    progress: &(dyn Fn(Event) + Sync),
+) -> Result<Summary, CfdError> {
+    run::installation()?;
+    std::fs::create_dir_all(out.join("cases")).map_err(|e| CfdError::io(out, e))?;
+    // Groups by geometry, in order of first appearance; within a group by
+    // speed, sideslip, |AOA| so each warm start is from a near neighbour.
+    let mut groups: Vec<(String, Vec<Point>)> = Vec::new();
+    for p in points {
+        match groups.iter_mut().find(|g| g.0 == p.geometry()) {
+            Some(g) => g.1.push(*p),
+            None => groups.push((p.geometry(), vec![*p])),
+        }
+    }
+    for g in &mut groups {
+        g.1.sort_by(|a, b| {
+            (
+                a.speed_m_s,
+                a.sideslip_deg.abs(),
+                a.aoa_deg.abs(),
+                a.aoa_deg,
+            )
+                .partial_cmp(&(
+                    b.speed_m_s,
+                    b.sideslip_deg.abs(),
+                    b.aoa_deg.abs(),
+                    b.aoa_deg,
+                ))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+    }
+    let summary = Mutex::new(Summary {
+        cases: points.len(),
+        ..Summary::default()
+    });
+    let queue = Mutex::new(groups.into_iter());
+    let worker = || {
+        loop {
+            let next = queue.lock().map(|mut q| q.next()).ok().flatten();
+            let Some((_, group)) = next else { break };
+            run_group(out, &group, setup, opts, progress, &summary);
+        }
+    };
+    std::thread::scope(|s| {
+        for _ in 0..opts.jobs.max(1) {
+            s.spawn(worker);
+        }
+    });
+    Ok(summary.into_inner().unwrap_or_default())
+}
+
+fn run_group(
+    out: &Path,
+    group: &[Point],
+    setup: &Setup,
+    opts: &SweepOptions,
+    progress: &(dyn Fn(Event) + Sync),
+    summary: &Mutex<Summary>,
+) {
+    let mut finished: Vec<(Point, PathBuf)> = Vec::new();
+    let mut mesh_source: Option<PathBuf> = None;
+    let tally = |f: &dyn Fn(&mut Summary)| {
+        if let Ok(mut s) = summary.lock() {
+            f(&mut s);
+        }
+    };
+    for p in group {
+        let dir = case_dir(out, p);
+        let id = p.id();
+        match state(&dir) {
+            CaseState::Done(_) => {
+                tally(&|s| s.already_done += 1);
+                progress(Event::Finished {
+                    id: id.clone(),
+                    computed: false,
+                    wall_s: 0.0,
+                });
+                if run::has_mesh(&dir) {
+                    mesh_source.get_or_insert(dir.clone());
+                }
+                finished.push((*p, dir));
+                continue;
+            }
+            CaseState::Failed(why) if !opts.retry_failed => {
+                tally(&|s| {
+                    s.failed += 1;
+                    s.failures.push((id.clone(), why.clone()));
+                });
+                progress(Event::Failed {
+                    id: id.clone(),
+                    why,
+                });
+                continue;
+            }
+            _ => {}
+        }
+        progress(Event::Started { id: id.clone() });
+        let result = (|| -> Result<CaseResult, CfdError> {
+            let spec = setup.spec(p);
+            let fresh = !dir.join(crate::case::INFO_FILE).exists() || latest_time(&dir).is_none();
+            if fresh {
+                spec.write(&dir)?;
+                let point = serde_json::to_string_pretty(p).unwrap_or_default();
+                write_atomic(&dir.join(POINT_FILE), &point)?;
+            }
+            if !run::has_mesh(&dir)
+                && let Some(src) = &mesh_source
+            {
+                copy_dir(
+                    &src.join("constant/polyMesh"),
+                    &dir.join("constant/polyMesh"),
+                )?;
+                std::fs::copy(src.join("log.checkMesh"), dir.join("log.checkMesh"))
+                    .map_err(|e| CfdError::io(src.join("log.checkMesh"), e))?;
+            }
+            let mut warm = false;
+            if fresh
+                && let Some((_, src)) = finished
+                    .iter()
+                    .min_by(|a, b| a.0.distance(p).total_cmp(&b.0.distance(p)))
+            {
+                warm = warm_start(&dir, src, &spec)?;
+            }
+            run::run_case(&dir, &opts.run, warm)
+        })();
+        match result {
+            Ok(r) => {
+                if let Err(e) = record_result(&dir, &r) {
+                    let why = e.to_string();
+                    tally(&|s| {
+                        s.failed += 1;
+                        s.failures.push((id.clone(), why.clone()));
+                    });
+                    progress(Event::Failed { id, why });
+                    continue;
+                }
+                tally(&|s| s.computed += 1);
+                progress(Event::Finished {
+                    id,
+                    computed: true,
+                    wall_s: r.wall_s,
+                });
+                mesh_source.get_or_insert(dir.clone());
+                finished.push((*p, dir));
+            }
+            Err(e) => {
+                let why = e.to_string();
+                let _ = write_atomic(&dir.join(FAILURE_FILE), &why);
+                tally(&|s| {
+                    s.failed += 1;
+                    s.failures.push((id.clone(), why.clone()));
+                });
+                progress(Event::Failed { id, why });
+            }
+        }
+    }
+}
+
+/// One row of a collected table.
+#[allow(non_snake_case)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CollectedRow {
+    /// Angle of attack, deg.
+    pub aoa_deg: f64,
+    /// Bow alpha, deg.
+    pub alpha_deg: f64,
+    /// Bow beta, deg.
+    pub beta_deg: f64,
+    /// Speed, m/s.
+    pub speed_m_s: f64,
+    /// Force X, N (body axes).
+    pub X_N: f64,
+    /// Force Y, N.
+    pub Y_N: f64,
+    /// Force Z, N.
+    pub Z_N: f64,
+    /// Moment K about mid-length, N m.
+    pub K_Nm: f64,
+    /// Moment M, N m.
+    pub M_Nm: f64,
+    /// Moment N, N m.
+    pub N_Nm: f64,
+    /// Sideslip, deg.
+    pub sideslip_deg: f64,
+    /// Stroke, mm.
+    pub s_mm: f64,
+    /// Drag, N.
+    pub drag_N: f64,
+    /// Whether the forces converged.
+    pub converged: bool,
+    /// Iterations.
+    pub iterations: u64,
+    /// Cells.
+    pub cells: u64,
+    /// Mesh level.
+    pub mesh: MeshLevel,
+    /// Mean y+.
+    pub yplus_mean: f64,
+}
+
+/// The finished cases of a sweep folder as table rows (sorted), and the ids
+/// of the folders that are not finished.
+pub fn collect(out: &Path) -> Result<(Vec<CollectedRow>, Vec<String>), CfdError> {
+    let cases = out.join("cases");
+    let mut rows = Vec::new();
+    let mut missing = Vec::new();
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(&cases)
+        .map_err(|e| CfdError::io(&cases, e))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.is_dir())
+        .collect();
+    dirs.sort();
+    for d in dirs {
+        let name = d
+            .file_name()
+            .and_then(|s| s.to_str())
+            .unwrap_or("")
+            .to_string();
+        let (CaseState::Done(r), Ok(pt)) = (state(&d), std::fs::read_to_string(d.join(POINT_FILE)))
+        else {
+            missing.push(name);
+            continue;
+        };
+        let p: Point = serde_json::from_str(&pt).map_err(|e| CfdError::Parse {
+            path: d.join(POINT_FILE),
+            what: e.to_string(),
+        })?;
+        rows.push(CollectedRow {
+            aoa_deg: p.aoa_deg,
+            alpha_deg: p.alpha_deg,
+            beta_deg: p.beta_deg,
+            speed_m_s: p.speed_m_s,
+            X_N: r.Fx_N,
+            Y_N: r.Fy_N,
+            Z_N: r.Fz_N,
+            K_Nm: r.Mx_Nm,
+            M_Nm: r.My_Nm,
+            N_Nm: r.Mz_Nm,
+            sideslip_deg: p.sideslip_deg,
+            s_mm: p.s_mm,
+            drag_N: r.drag_N,
+            converged: r.converged,
+            iterations: r.iterations,
+            cells: r.cells,
+            mesh: p.mesh,
+            yplus_mean: r.yplus_mean,
+        });
+    }
+    rows.sort_by(|a, b| {
+        (
+            a.speed_m_s,
+            a.sideslip_deg,
+            a.s_mm,
+            a.alpha_deg,
+            a.beta_deg,
+            a.aoa_deg,
+        )
+            .partial_cmp(&(
+                b.speed_m_s,
+                b.sideslip_deg,
+                b.s_mm,
+                b.alpha_deg,
+                b.beta_deg,
+                b.aoa_deg,
+            ))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    Ok((rows, missing))
+}
+
+/// The rows as CSV text.
+pub fn rows_to_csv(rows: &[CollectedRow]) -> Result<String, CfdError> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        w.serialize(r).map_err(|e| CfdError::Parse {
+            path: "table".into(),
+            what: e.to_string(),
+        })?;
+    }
+    let bytes = w.into_inner().map_err(|e| CfdError::Parse {
+        path: "table".into(),
+        what: e.to_string(),
+    })?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
+/// Writes a Slurm job array for the sweep into `out`: every case folder
+/// (not meshed: each task meshes its own case, since array tasks do not
+/// share a mesh), `cases.txt`, `job.sh` (one case a task, `np` MPI ranks
+/// inside, `hugmb cfd run` as the runner) and `collect.sh`.
+pub fn write_slurm(out: &Path, points: &[Point], setup: &Setup) -> Result<Vec<PathBuf>, CfdError> {
+    let mut ids = String::new();
+    for p in points {
+        let dir = case_dir(out, p);
+        setup.spec(p).write(&dir)?;
+        let point = serde_json::to_string_pretty(p).unwrap_or_default();
+        write_atomic(&dir.join(POINT_FILE), &point)?;
+        ids.push_str(&p.id());
+        ids.push('\n');
+    }
+    let n = points.len();
+    let np = setup.np.max(1);
+    let job = format!(
+        "#!/bin/bash\n\
+         # hugmb CFD sweep: one case per array task, {np} MPI rank(s) each.\n\
+         # Submit: sbatch job.sh; then: sbatch --dependency=afterany:<jobid> collect.sh\n\
+         #SBATCH --job-name=hugmb-cfd\n\
+         #SBATCH --array=0-{last}\n\
+         #SBATCH --ntasks={np}\n\
+         #SBATCH --time=04:00:00\n\
+         #SBATCH --output=slurm-%A_%a.out\n\
+         set -euo pipefail\n\
+         cd \"${{SLURM_SUBMIT_DIR:-$(dirname \"$0\")}}\"\n\
+         id=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" cases.txt)\n\
+         # A finished case is not recomputed; an interrupted one resumes.\n\
+         test -s \"cases/$id/result.json\" && exit 0\n\
+         hugmb cfd run \"cases/$id\" --np \"${{SLURM_NTASKS:-{np}}}\" --json > \"cases/$id/run.json\"\n",
+        last = n.saturating_sub(1)
+    );
+    let collect = "#!/bin/bash\n#SBATCH --job-name=hugmb-cfd-collect\n#SBATCH --ntasks=1\nset -euo pipefail\n\
+                   cd \"${SLURM_SUBMIT_DIR:-$(dirname \"$0\")}\"\nhugmb cfd collect . --out table.csv\n";
+    let files = [
+        ("cases.txt", ids),
+        ("job.sh", job),
+        ("collect.sh", collect.to_string()),
+    ];
+    let mut written = Vec::new();
+    for (name, text) in files {
+        let p = out.join(name);
+        std::fs::write(&p, text).map_err(|e| CfdError::io(&p, e))?;
+        written.push(p);
+    }
+    Ok(written)
+}

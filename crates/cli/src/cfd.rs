@@ -1,0 +1,259 @@
+//! `hugmb cfd`: OpenFOAM virtual captive tests (hugmb-cfd) from the command
+//! line: check, case, run, sweep (with a progress bar), collect, slurm.
+
+use crate::args::{CfdCaseArgs, CfdCommand, MeshArg};
+use crate::error::{CliError, Result};
+use crate::output::{Table, f, print_json, write_text};
+use hugmb_cfd::sweep::{self, Event, Manifest, Setup, SweepOptions};
+use hugmb_cfd::{Body, CaseSpec, Inflow, MeshLevel, RunOptions};
+use hugmb_design::Design;
+use hugmb_mechanism::Attitude;
+use serde_json::json;
+
+/// Sea water at 15 C, m^2/s (ITTC 2011 fresh and sea water tables); the
+/// hydro model's value.
+const NU_SEA: f64 = 1.19e-6;
+
+/// Speed of the paper's CFD and of the default sweep, m/s.
+const DESIGN_SPEED: f64 = 0.5;
+
+pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
+    match c {
+        CfdCommand::Check { json } => check(*json),
+        CfdCommand::Case(a) => case(design, a),
+        CfdCommand::Run(a) => {
+            let opts = RunOptions {
+                np: a.np,
+                max_iter: a.max_iter,
+                ..RunOptions::default()
+            };
+            let r = hugmb_cfd::run_case(&a.dir, &opts, false)?;
+            sweep::record_result(&a.dir, &r)?;
+            if a.json {
+                return print_json(&r);
+            }
+            let mut t = Table::new(
+                &format!(
+                    "{}: loads in body axes about x = {:.3} m",
+                    a.dir.display(),
+                    r.x_ref_m
+                ),
+                &["quantity", "value", "unit"],
+            );
+            for (k, v, u) in [
+                ("X", r.Fx_N, "N"),
+                ("Y", r.Fy_N, "N"),
+                ("Z", r.Fz_N, "N"),
+                ("K", r.Mx_Nm, "N m"),
+                ("M", r.My_Nm, "N m"),
+                ("N", r.Mz_Nm, "N m"),
+                ("drag", r.drag_N, "N"),
+                ("y+ mean / max", r.yplus_mean, ""),
+            ] {
+                t.row([k.to_string(), f(v, 4), u.to_string()]);
+            }
+            t.row([
+                "converged / iterations / cells".into(),
+                format!("{} / {} / {}", r.converged, r.iterations, r.cells),
+                String::new(),
+            ]);
+            t.row(["wall time".into(), f(r.wall_s, 1), "s".into()]);
+            out!("{}", t.render());
+            outln!("wrote {}", a.dir.join(sweep::RESULT_FILE).display());
+            Ok(())
+        }
+        CfdCommand::Sweep(a) => {
+            let (points, setup) = plan(design, &a.manifest, a.np)?;
+            let opts = SweepOptions {
+                jobs: a.jobs as usize,
+                run: RunOptions {
+                    np: a.np,
+                    ..RunOptions::default()
+                },
+                retry_failed: a.retry_failed,
+            };
+            let bar = indicatif::ProgressBar::new(points.len() as u64);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{bar:30} {pos}/{len} cases, {elapsed} elapsed, ETA {eta} {msg}",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            let progress = |e: Event| match e {
+                Event::Started { id } => bar.set_message(format!("running {id}")),
+                Event::Finished {
+                    id,
+                    computed,
+                    wall_s,
+                } => {
+                    bar.inc(1);
+                    if computed {
+                        bar.println(format!("done   {id} ({wall_s:.0} s)"));
+                    }
+                }
+                Event::Failed { id, why } => {
+                    bar.inc(1);
+                    bar.println(format!("FAILED {id}: {why}"));
+                }
+            };
+            let s = sweep::run_sweep(&a.out, &points, &setup, &opts, &progress)?;
+            bar.finish_and_clear();
+            if a.json {
+                return print_json(&s);
+            }
+            outln!(
+                "{} cases: {} finished before, {} computed now, {} failed (sweep folder {})",
+                s.cases,
+                s.already_done,
+                s.computed,
+                s.failed,
+                a.out.display()
+            );
+            for (id, why) in &s.failures {
+                outln!("  failed {id}: {why}");
+            }
+            Ok(())
+        }
+        CfdCommand::Collect(a) => {
+            let (rows, missing) = sweep::collect(&a.dir)?;
+            if rows.is_empty() {
+                return Err(CliError::Flag {
+                    flag: "DIR",
+                    value: a.dir.display().to_string(),
+                    allowed: "a sweep folder with at least one finished case".into(),
+                });
+            }
+            write_text(&a.out, &sweep::rows_to_csv(&rows)?)?;
+            outln!(
+                "wrote {} rows to {} ({} case folders not finished)",
+                rows.len(),
+                a.out.display(),
+                missing.len()
+            );
+            Ok(())
+        }
+        CfdCommand::Slurm(a) => {
+            let (points, setup) = plan(design, &a.manifest, a.np)?;
+            let files = sweep::write_slurm(&a.out, &points, &setup)?;
+            outln!("wrote {} cases and:", points.len());
+            for p in files {
+                outln!("  {}", p.display());
+            }
+            outln!("submit with: cd {} && sbatch job.sh", a.out.display());
+            Ok(())
+        }
+    }
+}
+
+fn check(json_out: bool) -> Result<()> {
+    let inst = hugmb_cfd::run::installation()?;
+    if json_out {
+        return print_json(&json!({
+            "found": true,
+            "version": inst.version,
+            "simpleFoam": inst.simple_foam,
+            "WM_PROJECT_DIR": inst.project_dir,
+            "mpirun": inst.mpirun,
+        }));
+    }
+    outln!(
+        "OpenFOAM {} ({}; WM_PROJECT_DIR {}); MPI: {}",
+        inst.version,
+        inst.simple_foam.display(),
+        inst.project_dir.display(),
+        inst.mpirun
+            .as_ref()
+            .map_or("not found".to_string(), |p| p.display().to_string())
+    );
+    Ok(())
+}
+
+fn level(m: MeshArg) -> MeshLevel {
+    match m {
+        MeshArg::Coarse => MeshLevel::Coarse,
+        MeshArg::Medium => MeshLevel::Medium,
+        MeshArg::Fine => MeshLevel::Fine,
+    }
+}
+
+fn hull_params(design: &Design) -> Result<hugmb_hydro::HullParams> {
+    design.file.hull.params().map_err(|e| CliError::Flag {
+        flag: "--design",
+        value: "[hull]".into(),
+        allowed: e.to_string(),
+    })
+}
+
+/// The bow pose must be one the mechanism can take.
+fn check_pose(design: &Design, alpha_deg: f64, beta_deg: f64, s_mm: f64) -> Result<()> {
+    let att = Attitude::new(alpha_deg.to_radians(), beta_deg.to_radians());
+    hugmb_mechanism::inverse(&design.geometry, att, s_mm * 1e-3).map_err(CliError::kin(
+        format!("cfd bow at alpha = {alpha_deg} deg, beta = {beta_deg} deg, s = {s_mm} mm"),
+    ))?;
+    Ok(())
+}
+
+fn plan(
+    design: &Design,
+    manifest: &std::path::Path,
+    np: u32,
+) -> Result<(Vec<sweep::Point>, Setup)> {
+    let m = Manifest::read(manifest)?;
+    let points = m.points(DESIGN_SPEED)?;
+    for p in &points {
+        check_pose(design, p.alpha_deg, p.beta_deg, p.s_mm)?;
+    }
+    let setup = Setup {
+        hull: hull_params(design)?,
+        rho: design.file.hull.water_density_kg_m3,
+        nu: NU_SEA,
+        np,
+    };
+    Ok((points, setup))
+}
+
+fn case(design: &Design, a: &CfdCaseArgs) -> Result<()> {
+    let body = match &a.stl {
+        Some(path) => Body::from_stl(
+            path,
+            a.length_m.unwrap_or(f64::NAN),
+            a.ref_area_m2.unwrap_or(f64::NAN),
+        )?,
+        None => {
+            check_pose(design, a.alpha, a.beta, a.s)?;
+            let att = Attitude::new(a.alpha.to_radians(), a.beta.to_radians());
+            Body::from_hull(&hull_params(design)?, att, a.s * 1e-3)
+        }
+    };
+    let spec = CaseSpec {
+        body,
+        inflow: Inflow {
+            speed: a.speed,
+            aoa: a.aoa.to_radians(),
+            sideslip: a.sideslip.to_radians(),
+        },
+        rho: a.rho.unwrap_or(design.file.hull.water_density_kg_m3),
+        nu: a.nu.unwrap_or(NU_SEA),
+        mesh: level(a.mesh),
+        max_iter: a.max_iter,
+        np: a.np,
+    };
+    spec.write(&a.out)?;
+    let re = a.speed * spec.body.length / spec.nu;
+    if a.json {
+        return print_json(&json!({
+            "dir": a.out, "mesh": spec.mesh.name(), "parts": spec.body.parts,
+            "reynolds": re, "water_velocity_m_s": spec.inflow.water_velocity(),
+            "x_ref_m": spec.body.x_ref, "ref_area_m2": spec.body.ref_area,
+        }));
+    }
+    outln!(
+        "wrote the {} case to {} (parts {}; Re = {:.3e}; run it with: hugmb cfd run {})",
+        spec.mesh.name(),
+        a.out.display(),
+        spec.body.parts.join(", "),
+        re,
+        a.out.display()
+    );
+    Ok(())
+}
