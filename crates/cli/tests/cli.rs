@@ -665,10 +665,11 @@ fn vehicle_bad_input_exits_2() {
 /// physics that moves them re-records the file (`HUGMB_BLESS=1 cargo test
 /// -p hugmb --test cli golden`) and says why in docs/VALIDATION.md; the
 /// comparison with the paper's 3.616 m and 0.1 m lives in the report.
-/// The physics checked alongside: a finite radius, bigger bows turn
-/// tighter. (1/R is linear in beta only while the fin is attached: at -30
-/// deg the yaw rate takes the fin past stall and the turn tightens, see
-/// docs/VALIDATION.md.)
+/// The physics checked alongside: every radius finite, and every bow ratio
+/// at -30 deg turning tighter than the default bow at -10 deg. (Neither 1/R
+/// linear in beta nor radii falling with the bow ratio hold any more: near
+/// beta = -30 deg the yaw rate takes the fin past stall and the turn has a
+/// fin-attached and a fin-stalled branch, see docs/VALIDATION.md.)
 #[test]
 fn vehicle_numbers_match_the_recorded_golden_file() {
     let s = json(&[
@@ -694,7 +695,17 @@ fn vehicle_numbers_match_the_recorded_golden_file() {
         .iter()
         .map(|t| num(&t["turn"], "turning_radius_m"))
         .collect();
-    assert!(ratio.windows(2).all(|w| w[1] < w[0]), "{ratio:?}");
+    let r10 = s["beta"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["beta_deg"].as_f64().unwrap().round() == -10.0)
+        .map(|t| num(t, "turning_radius_m"))
+        .unwrap();
+    assert!(
+        ratio.iter().all(|r| r.is_finite() && *r > 0.0 && *r < r10),
+        "{ratio:?} against {r10}"
+    );
     let d = json(&["vehicle", "depth-hold", "--dt", "0.05", "--json"]);
     assert_eq!(num(&d, "duration_s"), 1200.0);
     let now = serde_json::json!({
