@@ -15,7 +15,8 @@
 //! the inflow direction alone sets the angles and the mesh is reused across
 //! angles of attack and sideslip (and speeds).
 //!
-//! Mesh levels (background cell h, surface levels on it): `coarse` h = L/4,
+//! Mesh levels (background cell h, surface levels on it): `draft` (a quick
+//! look: h = L/4, body level 3, appendages 4, one layer), `coarse` h = L/4,
 //! `medium` h = L/(4 sqrt 2), `fine` h = L/8, all with the body at level 5,
 //! wings and fin at level 6, distance bands at levels 4 and 3, a wake box at
 //! level 2 and three prism layers: one refinement ratio sqrt(2) between
@@ -55,6 +56,9 @@ pub(crate) const FIELDS: [(&str, &str); 5] =
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, PartialOrd, Ord)]
 #[serde(rename_all = "lowercase")]
 pub enum MeshLevel {
+    /// A quick look (smoke tests, checking a setup): background L/4, the
+    /// body at level 3, appendages at 4, one prism layer; not for numbers.
+    Draft,
     /// Background cell L/4 (about 1.5e5 cells for the default hull).
     Coarse,
     /// Background cell L/(4 sqrt 2).
@@ -67,26 +71,41 @@ impl MeshLevel {
     /// Parses `coarse`, `medium` or `fine`.
     pub fn parse(s: &str) -> Result<Self, CfdError> {
         match s {
+            "draft" => Ok(MeshLevel::Draft),
             "coarse" => Ok(MeshLevel::Coarse),
             "medium" => Ok(MeshLevel::Medium),
             "fine" => Ok(MeshLevel::Fine),
-            _ => Err(CfdError::invalid("mesh", s, "coarse, medium or fine")),
+            _ => Err(CfdError::invalid(
+                "mesh",
+                s,
+                "draft, coarse, medium or fine",
+            )),
         }
     }
 
     /// The level's name.
     pub fn name(self) -> &'static str {
         match self {
+            MeshLevel::Draft => "draft",
             MeshLevel::Coarse => "coarse",
             MeshLevel::Medium => "medium",
             MeshLevel::Fine => "fine",
         }
     }
 
+    /// Refinement levels on the background: (body surface, appendages and
+    /// feature edges, near distance band, far band, wake box, prism layers).
+    pub fn levels(self) -> (u32, u32, u32, u32, u32, u32) {
+        match self {
+            MeshLevel::Draft => (3, 4, 2, 1, 1, 1),
+            _ => (5, 6, 4, 3, 2, 3),
+        }
+    }
+
     /// Background cell size over the body length.
     pub fn background_over_length(self) -> f64 {
         match self {
-            MeshLevel::Coarse => 0.25,
+            MeshLevel::Draft | MeshLevel::Coarse => 0.25,
             MeshLevel::Medium => 0.25 / std::f64::consts::SQRT_2,
             MeshLevel::Fine => 0.125,
         }
@@ -450,7 +469,7 @@ impl CaseSpec {
             ],
         )?;
         let appendage = |p: &str| p == "wings" || p == "fin";
-        let (body_level, app_level) = (5, 6);
+        let (body_level, app_level, dist1, dist2, wake_level, n_layers) = self.mesh.levels();
         let mut regions = String::new();
         let mut levels = String::new();
         let mut layers = String::new();
@@ -460,7 +479,7 @@ impl CaseSpec {
             levels.push_str(&format!(
                 "                {p} {{ level ({lv} {lv}); patchInfo {{ type wall; }} }}\n"
             ));
-            layers.push_str(&format!("        {p} {{ nSurfaceLayers 3; }}\n"));
+            layers.push_str(&format!("        {p} {{ nSurfaceLayers {n_layers}; }}\n"));
         }
         let snappy = render(
             SNAPPY.0,
@@ -470,7 +489,7 @@ impl CaseSpec {
                 ("h", g(h)),
                 ("body_level", body_level.to_string()),
                 ("app_level", app_level.to_string()),
-                ("layers", "3".into()),
+                ("layers", n_layers.to_string()),
                 ("regions", regions.trim_end().into()),
                 ("surface_levels", levels.trim_end().into()),
                 ("layer_spec", layers.trim_end().into()),
@@ -481,10 +500,10 @@ impl CaseSpec {
                 ("wake_zmin", g(lo[2] - 0.1 * l)),
                 ("wake_zmax", g(hi[2] + 0.1 * l)),
                 ("d1", g(0.0375 * l)),
-                ("dist_level1", "4".into()),
+                ("dist_level1", dist1.to_string()),
                 ("d2", g(0.156 * l)),
-                ("dist_level2", "3".into()),
-                ("wake_level", "2".into()),
+                ("dist_level2", dist2.to_string()),
+                ("wake_level", wake_level.to_string()),
                 // A point in the water, upstream and off every face.
                 ("loc_x", g(hi[0] + 1.013 * l + 0.137 * h)),
                 ("loc_y", g(0.311 * l + 0.071 * h)),

@@ -316,15 +316,41 @@ fn set_stop_now(case: &Path) -> Result<(), CfdError> {
     std::fs::write(&p, new + "\n").map_err(|e| CfdError::io(&p, e))
 }
 
+/// The write interval and end of a run of `max_iter` iterations: OpenFOAM
+/// writes only at write times, so the end must be one. The interval is the
+/// largest divisor of the limit up to 100; a limit with none from 10 up is
+/// rounded up to a multiple of 10.
+pub fn write_plan(max_iter: u32) -> (u32, u32) {
+    let d = (1..=100.min(max_iter))
+        .rev()
+        .find(|d| max_iter % d == 0)
+        .unwrap_or(1);
+    if d >= 10 {
+        (d, max_iter)
+    } else {
+        let end = max_iter.div_ceil(10) * 10;
+        (
+            (1..=100.min(end))
+                .rev()
+                .find(|d| end % d == 0)
+                .unwrap_or(10),
+            end,
+        )
+    }
+}
+
 fn set_end_time(case: &Path, max_iter: u32) -> Result<(), CfdError> {
     let p = case.join("system/controlDict");
     let text = std::fs::read_to_string(&p).map_err(|e| CfdError::io(&p, e))?;
+    let (interval, end) = write_plan(max_iter);
     let new: String = text
         .lines()
         .map(|l| {
             let t = l.trim_start();
             if t.starts_with("endTime") {
-                format!("endTime         {max_iter};")
+                format!("endTime         {end};")
+            } else if t.starts_with("writeInterval") {
+                format!("writeInterval   {interval};")
             } else if t.starts_with("stopAt") {
                 "stopAt          endTime;".to_string()
             } else {

@@ -726,6 +726,8 @@ pub fn iterations(s: &str) -> Result<u32, String> {
 /// A mesh level.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum MeshArg {
+    /// A quick look: background L/4, body level 3, one layer (not for numbers).
+    Draft,
     /// Background cell L/4 (about 1.5e5 cells).
     Coarse,
     /// Background cell L/(4 sqrt 2).

@@ -170,6 +170,7 @@ fn check(json_out: bool) -> Result<()> {
 
 fn level(m: MeshArg) -> MeshLevel {
     match m {
+        MeshArg::Draft => MeshLevel::Draft,
         MeshArg::Coarse => MeshLevel::Coarse,
         MeshArg::Medium => MeshLevel::Medium,
         MeshArg::Fine => MeshLevel::Fine,

@@ -804,3 +804,98 @@ fn vehicle_reads_a_coefficient_table() {
         &["coefficient table", "rows"],
     );
 }
+
+/// `hugmb cfd`: a case is written (no OpenFOAM needed) with the flow from
+/// the JSON; bad input exits 2 naming the field or the step.
+#[test]
+fn cfd_case_and_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = dir.path().join("case");
+    let j = json(&[
+        "cfd",
+        "case",
+        "--aoa",
+        "3",
+        "--beta",
+        "-20",
+        "--mesh",
+        "draft",
+        "--out",
+        case.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(j["mesh"], "draft");
+    assert!(num(&j, "reynolds") > 6e5 && num(&j, "reynolds") < 7e5);
+    assert!(case.join("system/snappyHexMeshDict").exists());
+    assert!(case.join("constant/triSurface/hull.stl").exists());
+    fails(&["cfd", "case", "--speed", "0", "--out", "x"], &["--speed"]);
+    fails(
+        &["cfd", "case", "--beta", "80", "--out", "x"],
+        &["beta = 80"],
+    );
+    let m = dir.path().join("m.toml");
+    std::fs::write(&m, "[[case]]\naoa = 3\n").unwrap();
+    fails(
+        &["cfd", "sweep", m.to_str().unwrap(), "--out", "x"],
+        &["aoa"],
+    );
+    std::fs::write(&m, "[[case]]\nbeta_deg = 85\n").unwrap();
+    fails(
+        &["cfd", "slurm", m.to_str().unwrap(), "--out", "x"],
+        &["beta"],
+    );
+    let stl = dir.path().join("open.stl");
+    std::fs::write(
+        &stl,
+        "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n",
+    )
+    .unwrap();
+    fails(
+        &[
+            "cfd",
+            "case",
+            "--stl",
+            stl.to_str().unwrap(),
+            "--length-m",
+            "1",
+            "--ref-area-m2",
+            "0.1",
+            "--out",
+            "x",
+        ],
+        &["solid x", "used 1 times"],
+    );
+    fails(
+        &[
+            "cfd",
+            "collect",
+            dir.path().to_str().unwrap(),
+            "--out",
+            "t.csv",
+        ],
+        &["cases"],
+    );
+    // A Slurm export writes the array and its collect step.
+    std::fs::write(&m, "[grid]\naoa_deg = [0, 3]\n").unwrap();
+    let sl = dir.path().join("slurm");
+    let out = hugmb()
+        .args([
+            "cfd",
+            "slurm",
+            m.to_str().unwrap(),
+            "--out",
+            sl.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let job = std::fs::read_to_string(sl.join("job.sh")).unwrap();
+    assert!(job.contains("#SBATCH --array=0-1") && job.contains("hugmb cfd run"));
+    assert_eq!(
+        std::fs::read_to_string(sl.join("cases.txt"))
+            .unwrap()
+            .lines()
+            .count(),
+        2
+    );
+}

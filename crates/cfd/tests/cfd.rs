@@ -1,0 +1,359 @@
+//! hugmb-cfd without OpenFOAM: the golden case, the parser on a recorded
+//! run, the convergence judgement, manifests, STL input, and the collect ->
+//! table -> vehicle correction round trip.
+
+use hugmb_cfd::case::{Body, CaseSpec, Inflow, MeshLevel};
+use hugmb_cfd::parse;
+use hugmb_cfd::run::{CaseResult, RunOptions, judge};
+use hugmb_cfd::sweep::{self, Manifest, POINT_FILE, Point};
+use hugmb_hydro::HullParams;
+use hugmb_mechanism::Attitude;
+use std::path::{Path, PathBuf};
+
+fn data(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(rel)
+}
+
+fn default_spec(mesh: MeshLevel) -> CaseSpec {
+    CaseSpec {
+        body: Body::from_hull(
+            &HullParams::default(),
+            Attitude::new(0.0, (-20f64).to_radians()),
+            0.0,
+        ),
+        inflow: Inflow {
+            speed: 0.5,
+            aoa: 3f64.to_radians(),
+            sideslip: 0.0,
+        },
+        rho: 1025.0,
+        nu: 1.19e-6,
+        mesh,
+        max_iter: 1500,
+        np: 1,
+    }
+}
+
+/// What the case writer writes for the default hull at AOA 3 deg with the
+/// bow at beta = -20 deg is pinned file by file (tests/data/golden/); the
+/// STL by its solids, facet count and bounding box. A deliberate change
+/// re-records it with HUGMB_BLESS=1 and says why in the commit.
+#[test]
+fn golden_case() {
+    let files = default_spec(MeshLevel::Coarse).files().unwrap();
+    let golden = data("golden");
+    let bless = std::env::var_os("HUGMB_BLESS").is_some();
+    let mut names = Vec::new();
+    for (rel, text) in &files {
+        let name = rel.to_string_lossy().replace('/', "__");
+        let text = if name.ends_with("hull.stl") {
+            let mut lo = [f64::INFINITY; 3];
+            let mut hi = [f64::NEG_INFINITY; 3];
+            for l in text
+                .lines()
+                .filter(|l| l.trim_start().starts_with("vertex"))
+            {
+                let v: Vec<f64> = l
+                    .split_whitespace()
+                    .skip(1)
+                    .map(|s| s.parse().unwrap())
+                    .collect();
+                for k in 0..3 {
+                    lo[k] = lo[k].min(v[k]);
+                    hi[k] = hi[k].max(v[k]);
+                }
+            }
+            let solids: Vec<&str> = text.lines().filter(|l| l.starts_with("solid ")).collect();
+            format!(
+                "{solids:?}\nfacets {}\nmin {:.6?}\nmax {:.6?}\n",
+                text.matches("facet normal").count(),
+                lo,
+                hi
+            )
+        } else {
+            text.clone()
+        };
+        let path = golden.join(&name);
+        if bless {
+            std::fs::create_dir_all(&golden).unwrap();
+            std::fs::write(&path, &text).unwrap();
+        }
+        let want = std::fs::read_to_string(&path)
+            .unwrap_or_else(|e| panic!("{}: {e} (bless with HUGMB_BLESS=1)", path.display()));
+        assert_eq!(text, want, "{name} differs from its golden copy");
+        names.push(name);
+    }
+    for must in [
+        "system__blockMeshDict",
+        "system__snappyHexMeshDict",
+        "system__controlDict",
+        "0__U",
+        "constant__triSurface__hull.stl",
+        "hugmb-case.json",
+        "Allrun",
+    ] {
+        assert!(names.iter().any(|n| n == must), "{must} not written");
+    }
+}
+
+/// The far field is the water's velocity relative to the body: against the
+/// body's motion, with w > 0 (body moving down) at a positive AOA.
+#[test]
+fn inflow_direction_and_drag_axis() {
+    let i = Inflow {
+        speed: 0.5,
+        aoa: 0.1,
+        sideslip: 0.2,
+    };
+    let w = i.water_velocity();
+    let body = [
+        0.5 * 0.1f64.cos() * 0.2f64.cos(),
+        0.5 * 0.2f64.sin(),
+        0.5 * 0.1f64.sin() * 0.2f64.cos(),
+    ];
+    for k in 0..3 {
+        assert!((w[k] + body[k]).abs() < 1e-15);
+    }
+    let d = i.drag_direction();
+    assert!((d.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-12);
+}
+
+/// Bad values are refused naming the field.
+#[test]
+fn case_refuses_bad_values() {
+    let mut s = default_spec(MeshLevel::Coarse);
+    s.inflow.speed = 0.0;
+    assert!(s.files().unwrap_err().to_string().contains("speed_m_s"));
+    let mut s = default_spec(MeshLevel::Coarse);
+    s.nu = f64::NAN;
+    assert!(s.files().unwrap_err().to_string().contains("nu"));
+    assert!(
+        MeshLevel::parse("huge")
+            .unwrap_err()
+            .to_string()
+            .contains("coarse")
+    );
+}
+
+/// The recorded run (tests/data/rec: a coarse case at AOA 4 deg, restarted
+/// once at iteration 100) parses into its force history, merged over the
+/// restart; it converged by the runner's judgement; y+, cells and the last
+/// residuals are read.
+#[test]
+fn parser_on_a_recorded_run() {
+    let case = data("rec");
+    let h = parse::force_history(&case, "forces").unwrap();
+    assert_eq!(h.first().unwrap().iter, 5.0);
+    assert_eq!(h.last().unwrap().iter, 263.0);
+    assert!(
+        h.windows(2).all(|w| w[1].iter > w[0].iter),
+        "history not merged in order"
+    );
+    let info = hugmb_cfd::run::case_info(&case).unwrap();
+    let q = 0.5 * info.rho * info.inflow.speed * info.inflow.speed;
+    let scales = (q * info.ref_area, q * info.ref_area * info.length);
+    let (ok, mean, range) = judge(
+        &h,
+        info.inflow.drag_direction(),
+        scales,
+        &RunOptions::default(),
+    );
+    assert!(ok, "range {range:?}");
+    assert!(
+        (mean[0] + 0.8411).abs() < 1e-3 && (mean[2] + 5.4563).abs() < 1e-3,
+        "{mean:?}"
+    );
+    // The first 60 samples (to iteration 100 and a little beyond) had not.
+    let (early, ..) = judge(
+        &h[..40],
+        info.inflow.drag_direction(),
+        scales,
+        &RunOptions::default(),
+    );
+    assert!(!early);
+    let (ym, yx) = parse::yplus(&case).unwrap();
+    assert!(
+        (ym - 21.05).abs() < 0.01 && (yx - 158.53).abs() < 0.01,
+        "{ym} {yx}"
+    );
+    let log = std::fs::read_to_string(case.join("log.checkMesh")).unwrap();
+    assert_eq!(parse::cells(&log), Some(145_009));
+    let sl = std::fs::read_to_string(case.join("log.simpleFoam")).unwrap();
+    let res = parse::residuals(&sl);
+    assert!(res.iter().any(|(f, v)| f == "p" && *v < 1e-5), "{res:?}");
+}
+
+/// An oscillating history never converges, however long; a flat one
+/// converges once the window and the minimum are reached.
+#[test]
+fn convergence_judgement() {
+    let mk = |n: usize, amp: f64| -> Vec<parse::ForceSample> {
+        (0..n)
+            .map(|i| parse::ForceSample {
+                iter: i as f64 + 1.0,
+                force: [-1.0 + amp * (i as f64 * 0.7).sin(), 0.0, -5.0],
+                moment: [0.0, 0.1, 0.0],
+            })
+            .collect()
+    };
+    let opts = RunOptions::default();
+    let dir = [-1.0, 0.0, 0.0];
+    assert!(judge(&mk(300, 0.0), dir, (4.0, 6.4), &opts).0);
+    assert!(!judge(&mk(99, 0.0), dir, (4.0, 6.4), &opts).0);
+    assert!(!judge(&mk(1000, 0.05), dir, (4.0, 6.4), &opts).0);
+}
+
+/// Manifests: defaults, cases, the grid's product, duplicates once, an
+/// unknown key or an impossible value refused naming it.
+#[test]
+fn manifests() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("m.toml");
+    std::fs::write(
+        &p,
+        "[defaults]\nspeed_m_s = 0.6\n[[case]]\naoa_deg = 2\n[[case]]\naoa_deg = 2\n\
+         [grid]\naoa_deg = [0, 2]\nbeta_deg = [-10, 0]\n",
+    )
+    .unwrap();
+    let pts = Manifest::read(&p).unwrap().points(0.5).unwrap();
+    assert_eq!(pts.len(), 4, "{pts:?}");
+    assert!(
+        pts.iter()
+            .all(|q| q.speed_m_s == 0.6 && q.mesh == MeshLevel::Coarse)
+    );
+    for (text, key) in [
+        ("[[case]]\naoa = 2\n", "aoa"),
+        ("[[case]]\nspeed_m_s = -1\n", "speed_m_s"),
+        ("[[case]]\nmesh = \"huge\"\n", "mesh"),
+        ("[[case]]\nsideslip_deg = 90\n", "sideslip_deg"),
+        ("[defaults]\naoa_deg = 1\n", "case"),
+    ] {
+        std::fs::write(&p, text).unwrap();
+        let e = Manifest::read(&p)
+            .and_then(|m| m.points(0.5))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(key), "{text}: {e}");
+    }
+}
+
+/// An STL that is not closed is refused before any meshing; a closed one
+/// (the hull's own) is taken, its solids becoming the parts.
+#[test]
+fn stl_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = dir.path().join("good.stl");
+    let solids = hugmb_hydro::hull_solids(&HullParams::default(), Attitude::ZERO, 0.0, 60, 24);
+    std::fs::write(&good, hugmb_hydro::solids_to_stl(&solids)).unwrap();
+    let b = Body::from_stl(&good, 1.6, 0.0314).unwrap();
+    assert_eq!(b.parts, ["bow", "body", "wings", "fin"]);
+    let mut open = solids.clone();
+    let n = open[1].mesh.triangles.len();
+    open[1].mesh.triangles.truncate(n - 3);
+    let bad = dir.path().join("bad.stl");
+    std::fs::write(&bad, hugmb_hydro::solids_to_stl(&open)).unwrap();
+    let e = Body::from_stl(&bad, 1.6, 0.0314).unwrap_err().to_string();
+    assert!(
+        e.contains("solid body") && e.contains("used 1 times"),
+        "{e}"
+    );
+    let junk = dir.path().join("junk.stl");
+    std::fs::write(&junk, "hello").unwrap();
+    assert!(Body::from_stl(&junk, 1.6, 0.0314).is_err());
+    assert!(
+        Body::from_stl(&good, 0.0, 0.0314)
+            .unwrap_err()
+            .to_string()
+            .contains("length")
+    );
+}
+
+fn fake_result(x: f64, z: f64, m: f64) -> CaseResult {
+    CaseResult {
+        Fx_N: x,
+        Fy_N: 0.0,
+        Fz_N: z,
+        Mx_Nm: 0.0,
+        My_Nm: m,
+        Mz_Nm: 0.0,
+        drag_N: -x,
+        converged: true,
+        iterations: 200,
+        cells: 1000,
+        wall_s: 1.0,
+        yplus_mean: 30.0,
+        yplus_max: 60.0,
+        swing: [0.0; 6],
+        residuals: vec![],
+        parts: vec![],
+        x_ref_m: -0.8,
+        np: 1,
+        warm_start: false,
+    }
+}
+
+/// collect -> CSV -> the hydro table reader -> the vehicle's correction: a
+/// sweep folder whose loads are the model's own corrects nothing, and only
+/// finished cases become rows (a failed and an unfinished one do not).
+#[test]
+fn collect_round_trip() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path();
+    let hull = HullParams::default();
+    let model = hugmb_hydro::SlenderBodyModel::new(hull, 1025.0, -0.8);
+    for aoa in [-3.0, 0.0, 3.0] {
+        for beta in [-20.0, 0.0] {
+            let p = Point {
+                aoa_deg: aoa,
+                sideslip_deg: 0.0,
+                alpha_deg: 0.0,
+                beta_deg: beta,
+                s_mm: 0.0,
+                speed_m_s: 0.5,
+                mesh: MeshLevel::Coarse,
+                max_iter: 100,
+            };
+            let d = sweep::case_dir(out, &p);
+            std::fs::create_dir_all(&d).unwrap();
+            std::fs::write(d.join(POINT_FILE), serde_json::to_string(&p).unwrap()).unwrap();
+            let l = model.loads(
+                &hugmb_hydro::Flow::steady(0.5, aoa.to_radians(), 0.0),
+                Attitude::new(0.0, beta.to_radians()),
+                0.0,
+            );
+            let mut r = fake_result(l.force[0], l.force[2], l.moment[1]);
+            r.Fy_N = l.force[1];
+            r.Mx_Nm = l.moment[0];
+            r.Mz_Nm = l.moment[2];
+            sweep::record_result(&d, &r).unwrap();
+        }
+    }
+    // A failed case and an unfinished one.
+    let failed = out.join("cases/failed_case");
+    std::fs::create_dir_all(&failed).unwrap();
+    std::fs::write(failed.join(sweep::FAILURE_FILE), "snappyHexMesh failed").unwrap();
+    std::fs::create_dir_all(out.join("cases/unfinished")).unwrap();
+    let (rows, missing) = sweep::collect(out).unwrap();
+    assert_eq!(rows.len(), 6);
+    assert_eq!(missing.len(), 2);
+    let csv = sweep::rows_to_csv(&rows).unwrap();
+    let table = hugmb_hydro::table::from_csv(&csv).unwrap();
+    let corr = hugmb_hydro::TableCorrection::new(&table, &model, -0.8).unwrap();
+    let d = corr.delta(0.02, 0.0, -0.1, 0.5);
+    assert!(d.iter().all(|v| v.abs() < 1e-9), "{d:?}");
+}
+
+/// Every run ends on a write time (OpenFOAM writes nothing at endTime
+/// otherwise), with an interval of at least 10 iterations.
+#[test]
+fn runs_end_on_a_write() {
+    for n in [10u32, 15, 97, 100, 263, 1500, 1999] {
+        let (w, end) = hugmb_cfd::run::write_plan(n);
+        assert!(
+            end >= n && end < n + 10 && end % w == 0 && (10..=100).contains(&w),
+            "{n}: {w} {end}"
+        );
+    }
+}

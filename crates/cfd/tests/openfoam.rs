@@ -1,0 +1,100 @@
+//! hugmb-cfd with OpenFOAM: one draft case end to end (mesh, a short run,
+//! parse) and a resumed sweep. Where OpenFOAM is not installed these tests
+//! say so and pass, except in CI (CI=true), which installs it and where its
+//! absence is a failure.
+
+use hugmb_cfd::case::MeshLevel;
+use hugmb_cfd::run::{RunOptions, installation};
+use hugmb_cfd::sweep::{self, Event, Point, Setup, SweepOptions};
+use hugmb_hydro::HullParams;
+
+fn openfoam() -> bool {
+    match installation() {
+        Ok(_) => true,
+        Err(e) => {
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "CI must have OpenFOAM: {e}"
+            );
+            eprintln!("skipped: {e}");
+            false
+        }
+    }
+}
+
+fn point(aoa: f64, max_iter: u32) -> Point {
+    Point {
+        aoa_deg: aoa,
+        sideslip_deg: 0.0,
+        alpha_deg: 0.0,
+        beta_deg: 0.0,
+        s_mm: 0.0,
+        speed_m_s: 0.5,
+        mesh: MeshLevel::Draft,
+        max_iter,
+    }
+}
+
+fn setup() -> Setup {
+    Setup {
+        hull: HullParams::default(),
+        rho: 1025.0,
+        nu: 1.19e-6,
+        np: 1,
+    }
+}
+
+/// A sweep of three cases on one mesh, interrupted: the first finished, the
+/// second written and stopped before its result, the third not begun. The
+/// resumed sweep leaves the first alone (its result untouched), finishes
+/// the other two, shares the first one's mesh and warm-starts from it; the
+/// loads are finite, the drag positive and the table has three rows.
+#[test]
+fn resumed_sweep_finishes_without_recomputing() {
+    if !openfoam() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path();
+    let pts = [point(0.0, 20), point(2.0, 20), point(4.0, 20)];
+    let opts = SweepOptions {
+        jobs: 1,
+        run: RunOptions::default(),
+        retry_failed: false,
+    };
+    let quiet = |_: Event| {};
+    let first = sweep::run_sweep(out, &pts[..1], &setup(), &opts, &quiet).unwrap();
+    assert_eq!((first.computed, first.failed), (1, 0), "{first:?}");
+    let r0 = sweep::case_dir(out, &pts[0]).join(sweep::RESULT_FILE);
+    let stamp = std::fs::metadata(&r0).unwrap().modified().unwrap();
+    // The second case was written (and would have been running) when the
+    // sweep stopped.
+    setup()
+        .spec(&pts[1])
+        .write(&sweep::case_dir(out, &pts[1]))
+        .unwrap();
+    let events = std::sync::Mutex::new(Vec::new());
+    let log = |e: Event| events.lock().unwrap().push(format!("{e:?}"));
+    let s = sweep::run_sweep(out, &pts, &setup(), &opts, &log).unwrap();
+    assert_eq!((s.already_done, s.computed, s.failed), (1, 2, 0), "{s:?}");
+    assert_eq!(std::fs::metadata(&r0).unwrap().modified().unwrap(), stamp);
+    let (rows, missing) = sweep::collect(out).unwrap();
+    assert_eq!(rows.len(), 3);
+    assert!(missing.is_empty());
+    for r in &rows {
+        assert!(
+            r.drag_N > 0.0 && r.X_N.is_finite() && r.Z_N.is_finite(),
+            "{r:?}"
+        );
+        assert_eq!(r.iterations, 20);
+    }
+    for p in &pts[1..] {
+        let text =
+            std::fs::read_to_string(sweep::case_dir(out, p).join(sweep::RESULT_FILE)).unwrap();
+        let r: hugmb_cfd::CaseResult = serde_json::from_str(&text).unwrap();
+        assert!(r.warm_start, "{} not warm-started", p.id());
+        assert_eq!(r.cells, rows[0].cells, "the mesh is shared");
+    }
+    // Lift grows with the angle of attack (Z more negative).
+    assert!(rows[0].Z_N > rows[2].Z_N, "{rows:?}");
+}
