@@ -708,6 +708,56 @@ pub fn collect(out: &Path) -> Result<(Vec<CollectedRow>, Vec<String>), CfdError>
     Ok((rows, missing))
 }
 
+/// The rows made mirror-symmetric: the hull is symmetric about its x-z
+/// plane, so a row and its mirror (beta and sideslip of the other sign,
+/// all else equal) must have equal X, Z, M and opposite Y, K, N; a row that
+/// is its own mirror has Y = K = N = 0. Each pair is replaced by the mean of
+/// the two readings, so what a mesh's asymmetry adds (at beta = 0 on the
+/// coarse mesh, 0.08 N of side force and 0.04 N m of yaw moment) does not
+/// become a load; a row without its mirror is kept as computed. Returns the
+/// largest asymmetry removed, (force N, moment N m).
+pub fn symmetrize(rows: &mut [CollectedRow]) -> (f64, f64) {
+    let orig = rows.to_vec();
+    let (mut df, mut dm) = (0.0f64, 0.0f64);
+    for r in rows.iter_mut() {
+        let Some(m) = orig.iter().find(|o| {
+            o.aoa_deg == r.aoa_deg
+                && o.alpha_deg == r.alpha_deg
+                && o.beta_deg == -r.beta_deg
+                && o.sideslip_deg == -r.sideslip_deg
+                && o.s_mm == r.s_mm
+                && o.speed_m_s == r.speed_m_s
+                && o.mesh == r.mesh
+        }) else {
+            continue;
+        };
+        let sym = |a: f64, b: f64| 0.5 * (a + b);
+        let anti = |a: f64, b: f64| 0.5 * (a - b);
+        df = df
+            .max((r.Y_N + m.Y_N).abs() / 2.0)
+            .max((r.X_N - m.X_N).abs() / 2.0);
+        dm = dm
+            .max((r.N_Nm + m.N_Nm).abs() / 2.0)
+            .max((r.K_Nm + m.K_Nm).abs() / 2.0);
+        let (x, y, z, k, mm, n) = (
+            sym(r.X_N, m.X_N),
+            anti(r.Y_N, m.Y_N),
+            sym(r.Z_N, m.Z_N),
+            anti(r.K_Nm, m.K_Nm),
+            sym(r.M_Nm, m.M_Nm),
+            anti(r.N_Nm, m.N_Nm),
+        );
+        r.X_N = x;
+        r.Y_N = y;
+        r.Z_N = z;
+        r.K_Nm = k;
+        r.M_Nm = mm;
+        r.N_Nm = n;
+        r.drag_N = sym(r.drag_N, m.drag_N);
+    }
+    (df, dm)
+}
+
 /// The rows as CSV text.
 pub fn rows_to_csv(rows: &[CollectedRow]) -> Result<String, CfdError> {
     let mut w = csv::Writer::from_writer(Vec::new());

@@ -62,9 +62,24 @@ pub struct VehicleArgs {
     /// AOA, alpha and beta.
     #[arg(long, global = true, value_name = "FILE")]
     pub table: Option<PathBuf>,
+    /// Which loads: `cfd` (the default design's committed CFD table,
+    /// designs/cfd/default-table.csv, correcting the model) or `model` (the
+    /// geometry-derived loads alone). Default: cfd for the default hull,
+    /// model for any other.
+    #[arg(long, global = true, value_enum)]
+    pub hydro: Option<HydroArg>,
     /// The manoeuvre.
     #[command(subcommand)]
     pub command: VehicleCommand,
+}
+
+/// Which hydrodynamic loads the vehicle flies on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum HydroArg {
+    /// The geometry-derived model alone.
+    Model,
+    /// The model corrected by the CFD table.
+    Cfd,
 }
 
 /// The manoeuvres.
@@ -832,6 +847,10 @@ pub struct CfdSweepArgs {
 pub struct CfdCollectArgs {
     /// The sweep folder.
     pub dir: PathBuf,
+    /// Make mirror pairs (beta, sideslip of both signs) exactly symmetric,
+    /// removing the mesh's asymmetry (the vehicle's table is written so).
+    #[arg(long)]
+    pub symmetrize: bool,
     /// The table to write (CSV).
     #[arg(long, value_name = "FILE")]
     pub out: PathBuf,

@@ -115,7 +115,11 @@ pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
             Ok(())
         }
         CfdCommand::Collect(a) => {
-            let (rows, missing) = sweep::collect(&a.dir)?;
+            let (mut rows, missing) = sweep::collect(&a.dir)?;
+            if a.symmetrize {
+                let (df, dm) = sweep::symmetrize(&mut rows);
+                outln!("made mirror pairs symmetric: removed up to {df:.4} N and {dm:.4} N m");
+            }
             if rows.is_empty() {
                 return Err(CliError::Flag {
                     flag: "DIR",

@@ -191,12 +191,32 @@ pub fn write(dir: &Path, st: &HydroStudy) -> Result<Vec<(String, String)>> {
 /// `hugmb hydro`.
 pub fn hydro(design: &Design, a: &HydroArgs) -> Result<()> {
     let st = study(design, a)?;
+    // Reynolds number on the body length, with the force model's viscosity.
+    let length = design.file.hull.length_m;
+    let hull = design
+        .file
+        .hull
+        .params()
+        .map_err(|e| crate::error::CliError::Flag {
+            flag: "--design",
+            value: "[hull]".into(),
+            allowed: e.to_string(),
+        })?;
+    let nu = hugmb_hydro::SlenderBodyModel::new(
+        hull,
+        design.file.hull.water_density_kg_m3,
+        -0.5 * length,
+    )
+    .nu;
+    let re = a.speed * length / nu;
     if let Some(dir) = &a.out {
         write(dir, &st)?;
     }
     if a.json {
         return print_json(&json!({
             "speed_m_s": a.speed, "cases": st.rows.len(),
+            "reynolds_number": re, "kinematic_viscosity_m2_s": nu, "body_length_m": length,
+            "paper_reynolds_number": 8.2e5,
             "yaw_fit": st.yaw, "pitch_fit": st.pitch,
             "bow_moment_about_u_at_30deg_Nm": st.bow_extremes.map(|e| json!({"about_x0_alpha": e[0], "about_y0_beta": e[1]})),
             "paper_max_Mx_My_Nm": [1.3, 0.8],
@@ -204,6 +224,10 @@ pub fn hydro(design: &Design, a: &HydroArgs) -> Result<()> {
         }));
     }
     out!("{}", fit_table(&st).render());
+    outln!(
+        "\nReynolds number on the body length: {re:.3e} ({} m/s x {length} m / {nu:.3e} m^2/s; the paper: 8.2e5)",
+        a.speed
+    );
     if let Some(e) = st.bow_extremes {
         outln!(
             "\nThe bow's moment about U at {} m/s: {:.3} N m at alpha = 30 deg, {:.3} N m at beta = 30 deg (the paper's largest external moments: Mx = 1.3, My = 0.8 N m)",

@@ -575,7 +575,8 @@ fn vehicle_section(
     sections: &mut Vec<Section>,
 ) -> Result<serde_json::Value> {
     use crate::vehicle as ve;
-    let d = &ve::VehicleDesign::plain(design);
+    let cfd_rows = ve::default_cfd_rows(design)?;
+    let d = &ve::VehicleDesign::default_for(design, cfd_rows.as_deref());
     let sw = ve::sweep(d, 300.0, 0.02)?;
     let mut figs = ve::write_sweep(dir, &sw)?;
     let gl = ve::glide_study(d, 3.0, 0.02, [0.0; 3])?;

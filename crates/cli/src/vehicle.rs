@@ -41,12 +41,10 @@ impl<'a> VehicleDesign<'a> {
         if self.table.is_some() { "cfd" } else { "model" }
     }
 
-    /// The design alone (the geometry-derived loads).
-    pub fn plain(design: &'a Design) -> Self {
-        VehicleDesign {
-            design,
-            table: None,
-        }
+    /// The design with its default loads: the committed CFD table where the
+    /// design's hull is the default one, the model otherwise.
+    pub fn default_for(design: &'a Design, table: Option<&'a [Row]>) -> Self {
+        VehicleDesign { design, table }
     }
 }
 
@@ -840,6 +838,33 @@ pub fn write_depth(dir: &Path, r: &DepthHoldResult, duration: f64) -> Result<Fig
     Ok(figs)
 }
 
+/// The default design's CFD table (designs/cfd/default-table.csv: `hugmb
+/// cfd sweep designs/cfd/default-sweep.toml`, collected with
+/// `--symmetrize`), committed so that a user without OpenFOAM flies on it.
+pub const DEFAULT_CFD_TABLE: &str = include_str!("../../../designs/cfd/default-table.csv");
+
+/// The committed CFD table's rows if the design's hull is the one it was
+/// computed for, else None.
+pub fn default_cfd_rows(design: &Design) -> Result<Option<Vec<Row>>> {
+    let proto = Design::prototype()?;
+    if proto.file.hull != design.file.hull {
+        return Ok(None);
+    }
+    Ok(Some(from_csv(DEFAULT_CFD_TABLE).map_err(|e| {
+        CliError::Flag {
+            flag: "--hydro",
+            value: "cfd".into(),
+            allowed: format!("the committed table: {e}"),
+        }
+    })?))
+}
+
+/// Prints a vehicle result as JSON with the loads it flew on (`"hydro"`).
+fn emit(d: &VehicleDesign, mut v: serde_json::Value) -> Result<()> {
+    v["hydro"] = d.hydro_name().into();
+    print_json(&v)
+}
+
 /// `hugmb vehicle`.
 pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
     let rows = match &a.table {
@@ -854,7 +879,17 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 allowed: e.to_string(),
             })?)
         }
-        None => None,
+        None => match a.hydro {
+            Some(crate::args::HydroArg::Model) => None,
+            Some(crate::args::HydroArg::Cfd) => Some(default_cfd_rows(design)?.ok_or_else(|| {
+                CliError::Flag {
+                    flag: "--hydro",
+                    value: "cfd".into(),
+                    allowed: "the committed CFD table is the default hull's: give this hull's table with --table FILE, or --hydro model".into(),
+                }
+            })?),
+            None => default_cfd_rows(design)?,
+        },
     };
     let vd = VehicleDesign {
         design,
@@ -883,11 +918,14 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 write_run(dir, "vehicle_turn", "Steady turn", &r.samples)?;
             }
             if t.run.json {
-                return print_json(&json!({
-                    "turning_radius_m": r.turning_radius_m,
-                    "turning_radius_body_lengths": r.turning_radius_body_lengths,
-                    "turn": r, "paper_radius_m_at_minus30deg": pp::TURN_RADIUS_M, "body_length_m": v.hull.length,
-                }));
+                return emit(
+                    d,
+                    json!({
+                        "turning_radius_m": r.turning_radius_m,
+                        "turning_radius_body_lengths": r.turning_radius_body_lengths,
+                        "turn": r, "paper_radius_m_at_minus30deg": pp::TURN_RADIUS_M, "body_length_m": v.hull.length,
+                    }),
+                );
             }
             out!(
                 "{}",
@@ -900,13 +938,16 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 write_sweep(dir, &sw)?;
             }
             if s.json {
-                return print_json(&json!({
-                    "beta": sw.beta, "speed": sw.speed,
-                    "bow_ratio": sw.ratio.iter().map(|(k, r)| json!({"bow_ratio": k, "turn": r})).collect::<Vec<_>>(),
-                    "inverse_radius_vs_beta_fit": sw.inverse_fit, "radius_vs_beta_fit": sw.radius_fit,
-                    "depth_held_at_minus30deg": sw.held,
-                    "paper": {"radius_m_at_minus30deg": pp::TURN_RADIUS_M, "radius_m_at_bow_ratio_quarter": pp::BOW_RATIO_RADIUS_M},
-                }));
+                return emit(
+                    d,
+                    json!({
+                        "beta": sw.beta, "speed": sw.speed,
+                        "bow_ratio": sw.ratio.iter().map(|(k, r)| json!({"bow_ratio": k, "turn": r})).collect::<Vec<_>>(),
+                        "inverse_radius_vs_beta_fit": sw.inverse_fit, "radius_vs_beta_fit": sw.radius_fit,
+                        "depth_held_at_minus30deg": sw.held,
+                        "paper": {"radius_m_at_minus30deg": pp::TURN_RADIUS_M, "radius_m_at_bow_ratio_quarter": pp::BOW_RATIO_RADIUS_M},
+                    }),
+                );
             }
             for t in sweep_tables(&sw) {
                 outln!("{}", t.render());
@@ -934,13 +975,16 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 .map(|p| p.dive.pitch_deg.abs())
                 .fold(0.0, f64::max);
             if g.run.json {
-                return print_json(&json!({
-                    "without_bow": st.plain, "with_bow": st.bow, "steady_dive_vs_alpha": st.curve,
-                    "ballast_bg_sensitivity": st.sensitivity.iter().map(|(bg, c)| json!({"ballast_bg_m": bg, "steady_dive_vs_alpha": c})).collect::<Vec<_>>(),
-                    "steepest_steady_pitch_without_bow_deg": st.curve.first().map(|p| p.dive.pitch_deg.abs()),
-                    "steepest_steady_pitch_with_bow_deg": steepest,
-                    "paper_max_pitch_deg": {"without_bow": pp::MAX_PITCH_WITHOUT_BOW_DEG, "with_bow": pp::MAX_PITCH_WITH_BOW_DEG},
-                }));
+                return emit(
+                    d,
+                    json!({
+                        "without_bow": st.plain, "with_bow": st.bow, "steady_dive_vs_alpha": st.curve,
+                        "ballast_bg_sensitivity": st.sensitivity.iter().map(|(bg, c)| json!({"ballast_bg_m": bg, "steady_dive_vs_alpha": c})).collect::<Vec<_>>(),
+                        "steepest_steady_pitch_without_bow_deg": st.curve.first().map(|p| p.dive.pitch_deg.abs()),
+                        "steepest_steady_pitch_with_bow_deg": steepest,
+                        "paper_max_pitch_deg": {"without_bow": pp::MAX_PITCH_WITHOUT_BOW_DEG, "with_bow": pp::MAX_PITCH_WITH_BOW_DEG},
+                    }),
+                );
             }
             for t in glide_tables(&st) {
                 outln!("{}", t.render());
@@ -953,7 +997,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 write_run(dir, "vehicle_spiral", "Spiral", &r.samples)?;
             }
             if s.run.json {
-                return print_json(&json!({ "spiral": r }));
+                return emit(d, json!({ "spiral": r }));
             }
             out!("{}", spiral_table(&r).render());
         }
@@ -964,7 +1008,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
             };
             let runs = stability(d, &speeds)?;
             if a.json {
-                return print_json(&json!({ "straight_run": runs }));
+                return emit(d, json!({ "straight_run": runs }));
             }
             out!("{}", stability_table(&runs).render());
         }
@@ -993,14 +1037,17 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 write_run(dir, "vehicle_release", "Released, no thrust", &res.samples)?;
             }
             if r.run.json {
-                return print_json(&json!({
-                    "horizontal_travel_m": res.horizontal_travel_m,
-                    "final_speed_m_s": res.final_speed_m_s,
-                    "final_depth_change_m": res.final_depth_change_m,
-                    "final_pitch_deg": res.final_pitch_deg,
-                    "final_roll_deg": res.final_roll_deg,
-                    "duration_s": r.duration, "hydro": vd.hydro_name(),
-                }));
+                return emit(
+                    d,
+                    json!({
+                        "horizontal_travel_m": res.horizontal_travel_m,
+                        "final_speed_m_s": res.final_speed_m_s,
+                        "final_depth_change_m": res.final_depth_change_m,
+                        "final_pitch_deg": res.final_pitch_deg,
+                        "final_roll_deg": res.final_roll_deg,
+                        "duration_s": r.duration,
+                    }),
+                );
             }
             let mut t = Table::new(
                 &format!(
@@ -1032,16 +1079,19 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 t.write_csv(&dir.join("vehicle_depth_hold_margin.csv"))?;
             }
             if dh.run.json {
-                return print_json(&json!({
-                    "duration_s": dh.duration, "dt_s": dh.run.dt,
-                    "cases": cases.iter().map(|(t, n, c, r)| json!({
-                        "trim_error_kg": t, "depth_noise_m": n, "current_down_m_s": c,
-                        "max_depth_error_m": r.max_depth_error_m,
-                        "max_depth_error_after_60s_m": r.max_depth_error_after_60s_m,
-                        "rms_depth_error_m": r.rms_depth_error_m,
-                    })).collect::<Vec<_>>(),
-                    "paper_band_m": pp::DEPTH_BAND_M,
-                }));
+                return emit(
+                    d,
+                    json!({
+                        "duration_s": dh.duration, "dt_s": dh.run.dt,
+                        "cases": cases.iter().map(|(t, n, c, r)| json!({
+                            "trim_error_kg": t, "depth_noise_m": n, "current_down_m_s": c,
+                            "max_depth_error_m": r.max_depth_error_m,
+                            "max_depth_error_after_60s_m": r.max_depth_error_after_60s_m,
+                            "rms_depth_error_m": r.rms_depth_error_m,
+                        })).collect::<Vec<_>>(),
+                        "paper_band_m": pp::DEPTH_BAND_M,
+                    }),
+                );
             }
             out!("{}", t.render());
         }
@@ -1059,11 +1109,14 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 write_depth(dir, &r, dh.duration)?;
             }
             if dh.run.json {
-                return print_json(&json!({
-                    "duration_s": dh.duration, "dt_s": dh.run.dt, "depth_m": dh.depth,
-                    "max_depth_error_m": r.max_depth_error_m, "depth_hold": r,
-                    "paper_band_m": pp::DEPTH_BAND_M,
-                }));
+                return emit(
+                    d,
+                    json!({
+                        "duration_s": dh.duration, "dt_s": dh.run.dt, "depth_m": dh.depth,
+                        "max_depth_error_m": r.max_depth_error_m, "depth_hold": r,
+                        "paper_band_m": pp::DEPTH_BAND_M,
+                    }),
+                );
             }
             out!("{}", depth_table(&r, dh.duration).render());
         }

@@ -476,11 +476,11 @@ fn hull_exports_stl_and_refuses_bad_input() {
         "--json",
     ]);
     assert!((num(&j, "volume_m3") - num(&j, "mesh_volume_m3")).abs() < 0.01 * num(&j, "volume_m3"));
-    assert!(
-        std::fs::read_to_string(&stl)
-            .unwrap()
-            .starts_with("solid hugmb_hull")
-    );
+    let text = std::fs::read_to_string(&stl).unwrap();
+    assert!(text.starts_with("solid bow"));
+    for part in ["bow", "body", "wings", "fin"] {
+        assert!(text.contains(&format!("endsolid {part}")), "{part}");
+    }
     fails(&["hull", "--beta", "80"], &["unreachable"]);
     let bad = dir.path().join("b.toml");
     std::fs::write(
@@ -774,6 +774,8 @@ fn vehicle_reads_a_coefficient_table() {
     let table = dir.path().join("fig5_coefficients.csv");
     let args = [
         "vehicle",
+        "--hydro",
+        "model",
         "turn",
         "--beta",
         "-20",
@@ -783,7 +785,38 @@ fn vehicle_reads_a_coefficient_table() {
         "0.05",
         "--json",
     ];
-    let plain = num(&json(&args), "turning_radius_m");
+    let p = json(&args);
+    assert_eq!(p["hydro"], "model");
+    let plain = num(&p, "turning_radius_m");
+    // By default the default hull flies on the committed CFD table.
+    let default: Vec<&str> = ["vehicle"]
+        .into_iter()
+        .chain(args[3..].iter().copied())
+        .collect();
+    let c = json(&default);
+    assert_eq!(c["hydro"], "cfd");
+    assert!(num(&c, "turning_radius_m") != plain);
+    // Another hull has no committed table: --hydro cfd says so.
+    let bad = dir.path().join("other.toml");
+    let proto = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../designs/prototype.toml"
+    ))
+    .unwrap();
+    std::fs::write(&bad, proto.replace("diameter_m = 0.2", "diameter_m = 0.22")).unwrap();
+    fails(
+        &[
+            "--design",
+            bad.to_str().unwrap(),
+            "vehicle",
+            "--hydro",
+            "cfd",
+            "turn",
+            "--duration",
+            "10",
+        ],
+        &["--hydro", "--table"],
+    );
     let mut with: Vec<&str> = args.to_vec();
     with.extend(["--table", table.to_str().unwrap()]);
     // The default model's own table corrects nothing.

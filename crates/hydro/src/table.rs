@@ -179,8 +179,9 @@ pub fn fit_linear(rows: &[Row], q: fn(&Row) -> f64) -> Result<LinearFit, TableEr
 /// The table's loads less the default model's, on the table's grid, about
 /// the model's reference point, at the table's speed: a CFD correction of
 /// the default model. Between grid points it is interpolated (trilinear in
-/// AOA, alpha, beta), outside the grid it holds the nearest edge, and it
-/// scales with the square of the speed.
+/// AOA, alpha, beta), outside the grid it extends the edge interval
+/// linearly by up to one interval and then holds, and it scales with the
+/// square of the speed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TableCorrection {
     aoa: Vec<f64>,
@@ -197,13 +198,23 @@ fn axis(rows: &[Row], q: fn(&Row) -> f64) -> Vec<f64> {
     v
 }
 
+/// The two grid points around `x` and the weight of the second. Beyond an
+/// edge the last interval is extended linearly by up to its own width
+/// (weights outside [0, 1]), then held: the CFD's loads are linear in the
+/// bow's angles (the paper's Fig 5, and the default sweep), so half a grid
+/// step past the edge is better extrapolated than held.
 fn bracket(grid: &[f64], x: f64) -> (usize, usize, f64) {
-    if grid.len() < 2 || x <= grid[0] {
+    if grid.len() < 2 {
         return (0, 0, 0.0);
     }
     let last = grid.len() - 1;
+    if x <= grid[0] {
+        let t = ((x - grid[0]) / (grid[1] - grid[0])).max(-1.0);
+        return (0, 1, t);
+    }
     if x >= grid[last] {
-        return (last, last, 0.0);
+        let t = 1.0 + ((x - grid[last]) / (grid[last] - grid[last - 1])).min(1.0);
+        return (last - 1, last, t);
     }
     let i = grid
         .partition_point(|g| *g <= x)
