@@ -323,7 +323,7 @@ fn set_stop_now(case: &Path) -> Result<(), CfdError> {
 pub fn write_plan(max_iter: u32) -> (u32, u32) {
     let d = (1..=100.min(max_iter))
         .rev()
-        .find(|d| max_iter % d == 0)
+        .find(|d| max_iter.is_multiple_of(*d))
         .unwrap_or(1);
     if d >= 10 {
         (d, max_iter)
@@ -332,7 +332,7 @@ pub fn write_plan(max_iter: u32) -> (u32, u32) {
         (
             (1..=100.min(end))
                 .rev()
-                .find(|d| end % d == 0)
+                .find(|d| end.is_multiple_of(*d))
                 .unwrap_or(10),
             end,
         )
