@@ -117,7 +117,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
     let (_, fit_comparisons) = fit_tables(&ev);
     fit_comparisons.write_csv(&dir.join("fact_residuals.csv"))?;
     sections.push(Section {
-        title: "Paper vs ours".into(),
+        title: "The mechanism's facts and their fit".into(),
         intro: "Each number the paper reports about the mechanism, the value this design gives, and the residual in units of the \
                 uncertainty the fact is taken to carry. Facts with weight 0 conflict with the others or with any geometry: \
                 they are reported, never fitted (docs/VALIDATION.md explains each)."
@@ -512,8 +512,20 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
             "My = 0.8".to_string(),
         ]);
     }
-    let hydro_json =
-        json!({"yaw_fit": hs.yaw, "pitch_fit": hs.pitch, "bow_extremes_Nm": hs.bow_extremes});
+    let hull = design
+        .file
+        .hull
+        .params()
+        .map_err(|e| crate::error::CliError::Flag {
+            flag: "--design",
+            value: "[hull]".into(),
+            allowed: e.to_string(),
+        })?;
+    let nu = hugmb_hydro::SlenderBodyModel::new(hull, design.file.hull.water_density_kg_m3, 0.0).nu;
+    let hydro_json = json!({
+        "yaw_fit": hs.yaw, "pitch_fit": hs.pitch, "bow_extremes_Nm": hs.bow_extremes,
+        "reynolds_number": 0.5 * hull.length / nu, "speed_m_s": 0.5,
+    });
     sections.push(Section {
         title: "Hydrodynamics and the bow's terms (Sect. 2.1, Fig 5)".into(),
         intro: "Loads from a model derived from the hull's geometry alone (slender-body and wing theory; no CFD, no fitted numbers): \
@@ -527,9 +539,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
     // The whole vehicle (Sects. 2.3 and 5; the paper's future work).
     let vj = vehicle_section(design, dir, &mut sections)?;
 
-    let html = render(design, &sections);
-    write_text(&dir.join("report.html"), &html)?;
-    let summary = json!({
+    let mut summary = json!({
         "design": design.file,
         "range": an::range_json(&r),
         "facts": ev.comparisons.iter().map(|c| json!({
@@ -544,6 +554,25 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
         "vehicle": vj,
         "figures": sections.iter().flat_map(|s| s.figures.iter().map(|f| f.0.clone())).collect::<Vec<_>>(),
     });
+    // The first table: every number the paper reports against ours.
+    let (pvo_rows, pvo_table) = paper_vs_ours(&summary)?;
+    pvo_table.write_csv(&dir.join("paper_vs_ours_all.csv"))?;
+    summary["paper_vs_ours"] = serde_json::Value::Array(pvo_rows);
+    sections.insert(
+        0,
+        Section {
+            title: "Paper vs ours: every number the paper reports".into(),
+            intro: "Each entry of the paper's reported numbers (designs/paper_vs_ours.toml, copied from the paper with its section), \
+                    the value this analysis computes (read from report.json), the command that prints it, and a verdict: \
+                    reproduced, differs: explained (docs/VALIDATION.md, the row named, says why), input (a value the design takes \
+                    from the paper), not modelled. Vehicle numbers fly on the committed CFD table where the hull is the default one."
+                .into(),
+            tables: vec![pvo_table],
+            figures: vec![],
+        },
+    );
+    let html = render(design, &sections);
+    write_text(&dir.join("report.html"), &html)?;
     let text = serde_json::to_string_pretty(&summary).unwrap_or_default();
     write_text(&dir.join("report.json"), &text)?;
     outln!(
@@ -641,4 +670,89 @@ fn comparison_sources(facts: &FactsFile) -> Vec<String> {
         }
     }
     out
+}
+
+/// designs/paper_vs_ours.toml: every number the paper reports, where ours
+/// comes from (a JSON pointer into report.json or a literal) and the verdict.
+const PAPER_VS_OURS: &str = include_str!("../../../designs/paper_vs_ours.toml");
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PvoFile {
+    entry: Vec<PvoEntry>,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PvoEntry {
+    id: String,
+    section: String,
+    paper: String,
+    ours: String,
+    #[serde(default)]
+    scale: Option<f64>,
+    unit: String,
+    command: String,
+    verdict: String,
+    validation: String,
+}
+
+/// The paper-vs-ours rows (JSON) and table, "ours" resolved in `summary`.
+fn paper_vs_ours(summary: &serde_json::Value) -> Result<(Vec<serde_json::Value>, Table)> {
+    let file: PvoFile =
+        toml::from_str(PAPER_VS_OURS).map_err(|e| crate::error::CliError::Flag {
+            flag: "designs/paper_vs_ours.toml",
+            value: "(embedded)".into(),
+            allowed: e.to_string(),
+        })?;
+    let mut t = Table::new(
+        "Paper vs ours (every number the paper reports)",
+        &[
+            "id", "section", "paper", "ours", "unit", "command", "verdict", "why",
+        ],
+    );
+    let mut rows = Vec::new();
+    for e in &file.entry {
+        const VERDICTS: [&str; 4] = ["reproduced", "differs: explained", "input", "not modelled"];
+        if !VERDICTS.contains(&e.verdict.as_str()) {
+            return Err(crate::error::CliError::Flag {
+                flag: "designs/paper_vs_ours.toml",
+                value: format!("{}: verdict {}", e.id, e.verdict),
+                allowed: format!("one of {VERDICTS:?}"),
+            });
+        }
+        let ours: serde_json::Value = if e.ours.starts_with('/') {
+            let v = summary
+                .pointer(&e.ours)
+                .and_then(|v| v.as_f64())
+                .ok_or_else(|| crate::error::CliError::Flag {
+                    flag: "designs/paper_vs_ours.toml",
+                    value: format!("{}: ours = {}", e.id, e.ours),
+                    allowed: "a pointer to a number in report.json".into(),
+                })?;
+            json!(v * e.scale.unwrap_or(1.0))
+        } else {
+            json!(e.ours)
+        };
+        let shown = match ours.as_f64() {
+            Some(v) if v.abs() >= 1e4 => format!("{v:.3e}"),
+            Some(v) => f(v, 3),
+            None => e.ours.clone(),
+        };
+        t.row([
+            e.id.clone(),
+            e.section.clone(),
+            e.paper.clone(),
+            shown,
+            e.unit.clone(),
+            e.command.clone(),
+            e.verdict.clone(),
+            format!("docs/VALIDATION.md row {}", e.validation),
+        ]);
+        rows.push(json!({
+            "id": e.id, "section": e.section, "paper": e.paper, "ours": ours, "unit": e.unit,
+            "command": e.command, "verdict": e.verdict, "validation_row": e.validation,
+        }));
+    }
+    Ok((rows, t))
 }

@@ -182,6 +182,39 @@ fn report_writes_html_json_and_figures() {
         serde_json::from_str(&std::fs::read_to_string(p.join("report.json")).unwrap()).unwrap();
     assert!(j["facts"].as_array().unwrap().len() > 15);
     assert!(p.join("paper_vs_ours.csv").exists());
+    // The first table: every number the paper reports, each with ours, the
+    // command, a verdict of the four and the VALIDATION row.
+    let pvo = j["paper_vs_ours"].as_array().unwrap();
+    assert!(pvo.len() >= 49, "{}", pvo.len());
+    for e in pvo {
+        for k in [
+            "id",
+            "paper",
+            "ours",
+            "unit",
+            "command",
+            "verdict",
+            "validation_row",
+        ] {
+            assert!(!e[k].is_null(), "{k} missing in {e}");
+        }
+        let v = e["verdict"].as_str().unwrap();
+        assert!(
+            ["reproduced", "differs: explained", "input", "not modelled"].contains(&v),
+            "{v}"
+        );
+    }
+    let ids: Vec<&str> = pvo.iter().map(|e| e["id"].as_str().unwrap()).collect();
+    for must in [
+        "hydrodynamics.reynolds_number",
+        "turning.min_radius_m",
+        "control.rmse_theta1_rate_deg_s",
+        "vehicle.max_pitch_angle_deg.with_bow",
+    ] {
+        assert!(ids.contains(&must), "{must}");
+    }
+    let first = html.find("Paper vs ours: every number").unwrap();
+    assert!(first < html.find("fig16_dead_centre_vs_s.svg").unwrap());
 }
 
 #[test]
