@@ -324,7 +324,29 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
                 ),
             ]);
         }
+        let base_bow = design.mass.map_or(0.0, |m| m.bow.mass);
+        let sens = crate::torque::bow_mass_sensitivity(design, &[0.15, 0.22, base_bow, 0.35, 0.5])?;
+        let mut tb = Table::new(
+            "The torque comparison's sensitivity to the bow's mass (uniform velocity, loads (1.3, 0.8) N m; the bow's inertia scaled with it)",
+            &["bow_mass_kg", "rmse_M1_Nm", "rmse_M2_Nm", "note"],
+        );
+        for (m, r1, r2) in &sens {
+            tb.row([
+                f(*m, 4),
+                f(*r1, 5),
+                f(*r2, 5),
+                if *m == base_bow {
+                    "the design's (a 2 mm PLA shell of the hull's bow)".to_string()
+                } else if *m == 0.35 {
+                    "session 1's assumption".to_string()
+                } else {
+                    String::new()
+                },
+            ]);
+        }
+        tb.write_csv(&dir.join("torque_bow_mass_sensitivity.csv"))?;
         dyn_json = json!({
+            "bow_mass_sensitivity": sens.iter().map(|(m, a, b)| json!({"bow_mass_kg": m, "rmse_M1_Nm": a, "rmse_M2_Nm": b})).collect::<Vec<_>>(),
             "runs": runs,
             "coupling": {"max_ratio": cp.max_ratio, "at_deg": [d(cp.at[0]), d(cp.at[1])], "mean_ratio": cp.mean_ratio},
             "envelope": {"peak_static_Nm": env.peak, "at_deg": [[d(env.at[0][0]), d(env.at[0][1])], [d(env.at[1][0]), d(env.at[1][1])]], "loads_Nm": env.loads},
@@ -341,7 +363,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
             intro: format!(
                 "Servo torques M1, M2 from the exact closed-loop model (virtual power; a Lagrange/Christoffel formulation agrees to the                  last column) and from the paper's decoupled Lagrange model, with its misprints fixed and as printed. The paper's                  RMSE figures are its Matlab model against Adams. Mass properties (Table 8 is lost, assumed): {note}"
             ),
-            tables: vec![td, ts],
+            tables: vec![td, ts, tb],
             figures: figs,
         });
     }

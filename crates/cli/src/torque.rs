@@ -411,3 +411,34 @@ pub fn torque(design: &Design, a: &TorqueArgs) -> Result<()> {
     }
     Ok(())
 }
+
+/// The torque comparison (the paper's model with its misprints fixed
+/// against the exact model, uniform velocity, Fig 29's loads) for other bow
+/// masses, the bow's inertia scaled with its mass (same shape): how much the
+/// RMSE depends on the one assumed mass property that moves it most.
+/// Rows: (bow mass kg, RMSE M1, RMSE M2, N m).
+pub fn bow_mass_sensitivity(design: &Design, masses: &[f64]) -> Result<Vec<(f64, f64, f64)>> {
+    let base = design.require_mass()?;
+    let mut out = Vec::new();
+    for &m in masses {
+        let mut d = design.clone();
+        let mut mp = base;
+        let k = m / base.bow.mass;
+        mp.bow.mass = m;
+        for i in 0..3 {
+            for j in 0..3 {
+                mp.bow.inertia_u[i][j] *= k;
+            }
+        }
+        d.mass = Some(mp);
+        let st = run_profile(
+            &d,
+            ProfileArg::UniformVelocity,
+            0.0,
+            Loads { mx: 1.3, my: 0.8 },
+            201,
+        )?;
+        out.push((m, st.rmse_fixed[0], st.rmse_fixed[1]));
+    }
+    Ok(out)
+}

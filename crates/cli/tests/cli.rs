@@ -377,7 +377,7 @@ fn torque_bad_input_exits_2() {
     );
     let bad_i = write(
         "i.toml",
-        proto.replace("[0.0, 0.0, 1.42e-3]]", "[0.0, 0.0, -1.42e-3]]"),
+        proto.replace("[0.0, 0.0, 1.905e-3]]", "[0.0, 0.0, -1.905e-3]]"),
     );
     fails(
         &["--design", &bad_i, "torque"],

@@ -14,6 +14,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod bow;
 pub mod control;
 pub mod error;
 pub mod facts;

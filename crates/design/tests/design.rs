@@ -206,3 +206,32 @@ fn polyfit_recovers_a_quadratic() {
     let c = hugmb_design::facts::polyfit(&x, &y, 2).unwrap();
     assert!((c[0] - 0.3).abs() < 1e-10 && (c[1] + 2.0).abs() < 1e-10 && (c[2] - 7.0).abs() < 1e-9);
 }
+
+/// The default design's bow (its [dynamics.bow] and the vehicle's bow mass
+/// and centre) is the derivation of hugmb_design::bow from its stated
+/// construction, a 2 mm PLA shell of the hull's own bow, to 0.1 %: a mass is
+/// never chosen to land on a number (issue 9).
+#[test]
+fn the_default_bow_is_its_derivation() {
+    let d = hugmb_design::Design::prototype().unwrap();
+    let hull = d.file.hull.params().unwrap();
+    let b = hugmb_design::bow::bow_shell(
+        &hull,
+        hugmb_design::bow::SHELL_THICKNESS,
+        hugmb_design::bow::PLA_DENSITY,
+    );
+    let close = |a: f64, x: f64| (a - x).abs() <= 1e-3 * x.abs();
+    let bow = &d.file.dynamics.as_ref().unwrap().bow;
+    assert!(close(bow.mass_kg, b.mass), "{} vs {}", bow.mass_kg, b.mass);
+    assert!(
+        close(bow.com_mm[2] * 1e-3, b.com),
+        "{} vs {}",
+        bow.com_mm[2],
+        b.com
+    );
+    assert!(close(bow.inertia_u_kg_m2[0][0], b.inertia_u.0));
+    assert!(close(bow.inertia_u_kg_m2[1][1], b.inertia_u.0));
+    assert!(close(bow.inertia_u_kg_m2[2][2], b.inertia_u.1));
+    assert!(close(d.file.vehicle.bow_mass_kg, b.mass));
+    assert!(close(d.file.vehicle.bow_com_m, b.com));
+}
