@@ -548,13 +548,85 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
         "yaw_fit": hs.yaw, "pitch_fit": hs.pitch, "bow_extremes_Nm": hs.bow_extremes,
         "reynolds_number": 0.5 * hull.length / nu, "speed_m_s": 0.5,
     });
+    // The committed CFD against the model, case by case.
+    let mut cfd_tables = Vec::new();
+    if let Some(rows) = crate::vehicle::default_cfd_rows(design)? {
+        let model = hugmb_hydro::SlenderBodyModel::new(
+            hull,
+            design.file.hull.water_density_kg_m3,
+            -0.5 * hull.length,
+        );
+        let mut tc = Table::new(
+            "CFD (OpenFOAM, coarse mesh, designs/cfd/default-table.csv) against the geometry-derived model, 0.5 m/s, moments about mid-length",
+            &[
+                "aoa_deg",
+                "alpha_deg",
+                "beta_deg",
+                "X_N cfd / model",
+                "Y_N cfd / model",
+                "Z_N cfd / model",
+                "M_Nm cfd / model",
+                "N_Nm cfd / model",
+            ],
+        );
+        for r in &rows {
+            let m = model.loads(
+                &hugmb_hydro::Flow::steady(r.speed_m_s, r.aoa_deg.to_radians(), 0.0),
+                hugmb_mechanism::Attitude::new(r.alpha_deg.to_radians(), r.beta_deg.to_radians()),
+                0.0,
+            );
+            let pair = |a: f64, b: f64| format!("{a:.3} / {b:.3}");
+            tc.row([
+                f(r.aoa_deg, 1),
+                f(r.alpha_deg, 1),
+                f(r.beta_deg, 1),
+                pair(r.X_N, m.force[0]),
+                pair(r.Y_N, m.force[1]),
+                pair(r.Z_N, m.force[2]),
+                pair(r.M_Nm, m.moment[1]),
+                pair(r.N_Nm, m.moment[2]),
+            ]);
+        }
+        tc.write_csv(&dir.join("cfd_vs_model.csv"))?;
+        let yaw = hugmb_hydro::table::fit_linear(&rows, |r| r.N_Nm).ok();
+        let pitch = hugmb_hydro::table::fit_linear(&rows, |r| r.M_Nm).ok();
+        if let (Some(y), Some(p)) = (yaw, pitch) {
+            let mut tf = Table::new(
+                "Fig 5's linear superposition fitted to the CFD (n/a: the table does not vary that angle yet)",
+                &[
+                    "moment",
+                    "per_beta_deg",
+                    "per_alpha_deg",
+                    "per_aoa_deg",
+                    "rms_residual_Nm",
+                    "rms_value_Nm",
+                ],
+            );
+            for (name, q) in [("yaw N", y), ("pitch M", p)] {
+                tf.row([
+                    name.to_string(),
+                    f(q.per_beta_deg, 5),
+                    f(q.per_alpha_deg, 5),
+                    f(q.per_aoa_deg, 5),
+                    f(q.rms_residual, 5),
+                    f(q.rms_value, 5),
+                ]);
+            }
+            cfd_tables.push(tf);
+        }
+        cfd_tables.insert(0, tc);
+    }
+    let mut hydro_tables = vec![crate::hydro::fit_table(&hs), hb];
+    hydro_tables.extend(cfd_tables);
     sections.push(Section {
         title: "Hydrodynamics and the bow's terms (Sect. 2.1, Fig 5)".into(),
         intro: "Loads from a model derived from the hull's geometry alone (slender-body and wing theory; no CFD, no fitted numbers): \
                 the bow's normal force and moment from its incidence, hull Munk moments and cross-flow, wing lift, friction drag. \
-                The fit tests the paper's finding that the bow's effects superpose linearly; the residuals say how well."
+                The fit tests the paper's finding that the bow's effects superpose linearly; the residuals say how well. \
+                The last tables put the committed CFD beside the model case by case: the model's bow terms are an order of \
+                magnitude larger than the CFD's (docs/VALIDATION.md, session 3), and the vehicle flies on the CFD."
             .into(),
-        tables: vec![crate::hydro::fit_table(&hs), hb],
+        tables: hydro_tables,
         figures: hfigs,
     });
 

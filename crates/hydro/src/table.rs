@@ -165,11 +165,19 @@ pub fn fit_linear(rows: &[Row], q: fn(&Row) -> f64) -> Result<LinearFit, TableEr
         .map_err(|_| TableError::TooFew(rows.len()))?;
     let r = &a * &x - &b;
     let n = rows.len() as f64;
+    // A regressor that does not vary over the table (a table at one alpha)
+    // leaves its slope undetermined: NaN (null in JSON), not the
+    // least-norm solution's 0, which would read as "no effect".
+    let varies = |j: usize| {
+        let c = a.column(j);
+        c.max() - c.min() > 1e-12
+    };
+    let slope = |j: usize| if varies(j) { x[j] } else { f64::NAN };
     Ok(LinearFit {
         c0: x[0],
-        per_beta_deg: x[1],
-        per_alpha_deg: x[2],
-        per_aoa_deg: x[3],
+        per_beta_deg: slope(1),
+        per_alpha_deg: slope(2),
+        per_aoa_deg: slope(3),
         rms_residual: (r.norm_squared() / n).sqrt(),
         max_residual: r.amax(),
         rms_value: (b.norm_squared() / n).sqrt(),
