@@ -209,6 +209,11 @@ pub fn hydro(design: &Design, a: &HydroArgs) -> Result<()> {
     )
     .nu;
     let re = a.speed * length / nu;
+    // A dry bow's buoyancy about U when it swings by 30 deg (what the
+    // mechanism would hold statically), and the water a flooding one carries.
+    let (vb, cb) = hull.bow_volume();
+    let rho = design.file.hull.water_density_kg_m3;
+    let dry_moment = rho * 9.81 * vb * cb * 30f64.to_radians().sin();
     if let Some(dir) = &a.out {
         write(dir, &st)?;
     }
@@ -217,6 +222,8 @@ pub fn hydro(design: &Design, a: &HydroArgs) -> Result<()> {
             "speed_m_s": a.speed, "cases": st.rows.len(),
             "reynolds_number": re, "kinematic_viscosity_m2_s": nu, "body_length_m": length,
             "paper_reynolds_number": 8.2e5,
+            "bow_flooded": design.file.hull.bow_flooded, "bow_volume_m3": vb, "bow_water_mass_kg": rho * vb,
+            "dry_bow_buoyancy_moment_about_u_at_30deg_Nm": dry_moment,
             "yaw_fit": st.yaw, "pitch_fit": st.pitch,
             "bow_moment_about_u_at_30deg_Nm": st.bow_extremes.map(|e| json!({"about_x0_alpha": e[0], "about_y0_beta": e[1]})),
             "paper_max_Mx_My_Nm": [1.3, 0.8],
@@ -227,6 +234,17 @@ pub fn hydro(design: &Design, a: &HydroArgs) -> Result<()> {
     outln!(
         "\nReynolds number on the body length: {re:.3e} ({} m/s x {length} m / {nu:.3e} m^2/s; the paper: 8.2e5)",
         a.speed
+    );
+    outln!(
+        "The bow displaces {:.2} L: flooding ({}), it carries {:.2} kg of water that moves with it; dry, its buoyancy would load the mechanism with {:.3} N m about U at 30 deg",
+        vb * 1e3,
+        if design.file.hull.bow_flooded {
+            "this design"
+        } else {
+            "not this design"
+        },
+        rho * vb,
+        dry_moment
     );
     if let Some(e) = st.bow_extremes {
         outln!(

@@ -871,6 +871,33 @@ fn vehicle_reads_a_coefficient_table() {
     );
 }
 
+/// `[hull] bow_flooded`: a dry bow is accepted and says so; a value that is
+/// not a boolean is refused naming the key.
+#[test]
+fn bow_flooded_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let proto = hugmb_design::PROTOTYPE_TOML;
+    let dry = dir.path().join("dry.toml");
+    std::fs::write(
+        &dry,
+        proto.replace("bow_flooded = true", "bow_flooded = false"),
+    )
+    .unwrap();
+    let j = json(&["--design", dry.to_str().unwrap(), "hydro", "--json"]);
+    assert_eq!(j["bow_flooded"], false);
+    assert!(num(&j, "dry_bow_buoyancy_moment_about_u_at_30deg_Nm") > 1.0);
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(
+        &bad,
+        proto.replace("bow_flooded = true", "bow_flooded = \"yes\""),
+    )
+    .unwrap();
+    fails(
+        &["--design", bad.to_str().unwrap(), "hydro"],
+        &["bow_flooded"],
+    );
+}
+
 /// `hugmb cfd`: a case is written (no OpenFOAM needed) with the flow from
 /// the JSON; bad input exits 2 naming the field or the step.
 #[test]

@@ -180,6 +180,9 @@ pub struct HullSection {
     pub fin_chord_m: f64,
     /// Nose to the fin's leading edge, m.
     pub fin_position_m: f64,
+    /// Whether the bow floods (true: open at U, the default) or is dry
+    /// (sealed: its buoyancy moves with it).
+    pub bow_flooded: bool,
     /// Water density, kg/m^3.
     pub water_density_kg_m3: f64,
 }
@@ -202,6 +205,7 @@ impl Default for HullSection {
             fin_height_m: p.fin_height,
             fin_chord_m: p.fin_chord,
             fin_position_m: p.fin_position,
+            bow_flooded: p.bow_flooded,
             water_density_kg_m3: 1025.0,
         }
     }
@@ -225,6 +229,7 @@ impl HullSection {
             fin_height: self.fin_height_m,
             fin_chord: self.fin_chord_m,
             fin_position: self.fin_position_m,
+            bow_flooded: self.bow_flooded,
         }
         .validated()
     }

@@ -65,6 +65,12 @@ pub struct HullParams {
     pub fin_chord: f64,
     /// Distance from the nose to the fin's leading edge, m.
     pub fin_position: f64,
+    /// Whether the bow floods (a shell open at U: the water inside moves
+    /// with it, its weight and buoyancy cancel wherever the bow points) or
+    /// is dry (sealed: its displaced volume, and so the centre of buoyancy,
+    /// moves with the bow). The paper does not say; the default bow, a 2 mm
+    /// shell open at U, floods.
+    pub bow_flooded: bool,
 }
 
 impl HullParams {
@@ -147,6 +153,17 @@ impl HullParams {
         Ok(self)
     }
 
+    /// The bow's displaced volume (apex to U), m^3, and its centroid's
+    /// distance from U along the axis towards the apex, m.
+    pub fn bow_volume(&self) -> (f64, f64) {
+        let a = self.bow_length();
+        let n = 4000;
+        let area = |x: f64| std::f64::consts::PI * self.radius(x).powi(2);
+        let v = crate::added_mass::integrate(area, 0.0, a, n);
+        let m = crate::added_mass::integrate(|x| (a - x) * area(x), 0.0, a, n);
+        (v, m / v.max(1e-300))
+    }
+
     /// The bow's length L_B, m.
     pub fn bow_length(&self) -> f64 {
         self.bow_ratio * self.length
@@ -219,6 +236,7 @@ impl Default for HullParams {
             fin_height: 0.2,
             fin_chord: 0.2,
             fin_position: 1.3,
+            bow_flooded: true,
         }
     }
 }

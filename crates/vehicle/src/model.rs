@@ -18,7 +18,10 @@
 //! * Gravity and buoyancy: the weight m g acts at the centre of gravity r_g,
 //!   the buoyancy rho g (V + dV) at B (the buoyancy engine's bladder is
 //!   taken at B): force (m - rho (V + dV)) g_b, moment r_g x m g_b, with
-//!   g_b = R^T (0, 0, g).
+//!   g_b = R^T (0, 0, g). A dry bow (`[hull] bow_flooded = false`) moves
+//!   the centre of buoyancy by (V_bow / V) (R_bow c_v - c_v + s e_x), c_v
+//!   its volume's centroid from U, adding - r_b x rho V g_b; a flooding bow
+//!   (the default) carries water whose weight and buoyancy cancel.
 //! * r_g = (0, 0, BG) + (m_p x_p e_x + m_b (R_bow c - c + s e_x)) / m: the
 //!   fixed ballast, the movable mass at x_p and the bow's small shift of
 //!   mass (c: the bow's centre of mass from U; R_bow: the mechanism's
@@ -83,6 +86,7 @@ impl Default for Actuators {
 pub struct Frozen {
     bow: BowPose,
     r_g: Vector3<f64>,
+    r_b: Vector3<f64>,
     mass_matrix: Matrix6<f64>,
     factor: Factor6,
     net_weight: f64,
@@ -298,6 +302,19 @@ impl Vehicle {
             + (Vector3::new(p.movable_mass * a.movable, 0.0, 0.0) + p.bow_mass * shift) / self.mass
     }
 
+    /// The centre of buoyancy from B for the bow's pose: B itself for a
+    /// flooding bow; for a dry one, moved by the bow's share of the volume
+    /// times its centroid's displacement (rotation about U and the stroke).
+    pub fn centre_of_buoyancy(&self, a: &Actuators, bow: &BowPose) -> Vector3<f64> {
+        if self.hull.bow_flooded {
+            return Vector3::zeros();
+        }
+        let (vb, c) = self.hull.bow_volume();
+        let rot = bow.rotation();
+        let shift = Vector3::new(c * rot[0][0] - c + a.bow.s, c * rot[1][0], c * rot[2][0]);
+        shift * (vb / self.volume)
+    }
+
     /// The rigid-body mass matrix about B with the centre of gravity at r_g.
     pub fn rigid_body_mass(&self, r_g: &Vector3<f64>) -> Matrix6<f64> {
         let m = self.mass;
@@ -316,11 +333,13 @@ impl Vehicle {
     pub fn frozen(&self, a: &Actuators) -> Result<Frozen, VehicleError> {
         let bow = BowPose::new(a.bow.attitude, a.bow.s);
         let r_g = self.centre_of_gravity(a, &bow);
+        let r_b = self.centre_of_buoyancy(a, &bow);
         let mm = self.rigid_body_mass(&r_g) + self.added;
         let chol = Factor6::new(&mm).ok_or(VehicleError::MassMatrix)?;
         Ok(Frozen {
             bow,
             r_g,
+            r_b,
             mass_matrix: mm,
             factor: chol,
             net_weight: self.mass - self.rho * (self.volume + a.buoyancy),
@@ -359,7 +378,9 @@ impl Vehicle {
             (qw * qw - qx * qx - qy * qy + qz * qz) * g,
         );
         let fg = fr.net_weight * gb;
-        let mg = fr.r_g.cross(&(self.mass * gb));
+        // Weight at G, buoyancy rho V g at the centre of buoyancy (B, or
+        // moved with a dry bow).
+        let mg = fr.r_g.cross(&(self.mass * gb)) - fr.r_b.cross(&(self.rho * self.volume * gb));
         let tau = Vector6::new(
             h.force[0] + fg[0] + fr.thrust,
             h.force[1] + fg[1],

@@ -648,3 +648,42 @@ fn release_refuses_bad_input() {
         assert!(e.contains(field), "{e}");
     }
 }
+
+/// A dry bow moves the centre of buoyancy with it: deflected by alpha at
+/// rest, the pitching moment differs from the flooded bow's by exactly
+/// rho g V_bow times the aft shift of the bow's volume centroid; at home,
+/// and for a flooding bow at any pose, the two agree (issue 9, item 4).
+#[test]
+fn a_dry_bow_moves_the_centre_of_buoyancy() {
+    let flooded = vehicle();
+    let dry = Vehicle::new(
+        HullParams {
+            bow_flooded: false,
+            ..HullParams::default()
+        },
+        1025.0,
+        VehicleParams::default(),
+    )
+    .unwrap();
+    let x = state([0.0, 0.0, 10.0], [0.0; 3], [0.0; 6]);
+    let m_y = |v: &Vehicle, alpha_deg: f64| {
+        let a = Actuators {
+            bow: BowCommand::new(alpha_deg.to_radians(), 0.0, 0.0),
+            ..Actuators::default()
+        };
+        v.forces(&v.frozen(&a).unwrap(), &x).0[4]
+    };
+    assert!((m_y(&dry, 0.0) - m_y(&flooded, 0.0)).abs() < 1e-12);
+    let (vb, c) = HullParams::default().bow_volume();
+    for alpha in [-20.0f64, 10.0, 25.0] {
+        // The centroid at c ahead of U swings by alpha: it moves aft by
+        // c (1 - cos alpha).
+        let dx = -c * (1.0 - alpha.to_radians().cos());
+        let want = 1025.0 * dry.params.gravity * vb * dx;
+        let got = m_y(&dry, alpha) - m_y(&flooded, alpha);
+        assert!(
+            (got - want).abs() < 1e-9 * want.abs().max(1e-9),
+            "{alpha}: {got} vs {want}"
+        );
+    }
+}
