@@ -17,6 +17,15 @@ pub fn d(x: f64) -> f64 {
 }
 
 /// The driving range of a design.
+/// The design's hull parameters, or the error naming `[hull]`.
+pub fn hull_params(design: &Design) -> Result<hugmb_hydro::HullParams> {
+    design.file.hull.params().map_err(|e| CliError::Flag {
+        flag: "--design",
+        value: "[hull]".into(),
+        allowed: e.to_string(),
+    })
+}
+
 pub fn range(design: &Design) -> Result<DrivingRange> {
     Ok(driving_range(&design.geometry, &design.limits)?)
 }

@@ -714,28 +714,26 @@ pub fn positive(s: &str) -> Result<f64, String> {
     Ok(v)
 }
 
-/// An MPI rank count.
-pub fn ranks(s: &str) -> Result<u32, String> {
+/// A whole number in [lo, hi].
+fn whole(s: &str, lo: u32, hi: u32) -> Result<u32, String> {
     let v: u32 = s
         .trim()
         .parse()
-        .map_err(|_| format!("'{s}' is not a whole number (expected 1..=1024)"))?;
-    if !(1..=1024).contains(&v) {
-        return Err(format!("{v} is out of range (expected 1..=1024)"));
+        .map_err(|_| format!("'{s}' is not a whole number (expected {lo}..={hi})"))?;
+    if !(lo..=hi).contains(&v) {
+        return Err(format!("{v} is out of range (expected {lo}..={hi})"));
     }
     Ok(v)
 }
 
+/// An MPI rank count.
+pub fn ranks(s: &str) -> Result<u32, String> {
+    whole(s, 1, 1024)
+}
+
 /// An iteration count.
 pub fn iterations(s: &str) -> Result<u32, String> {
-    let v: u32 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{s}' is not a whole number (expected 10..=100000)"))?;
-    if !(10..=100_000).contains(&v) {
-        return Err(format!("{v} is out of range (expected 10..=100000)"));
-    }
-    Ok(v)
+    whole(s, 10, 100_000)
 }
 
 /// A mesh level.

@@ -1,6 +1,7 @@
 //! `hugmb cfd`: OpenFOAM virtual captive tests (hugmb-cfd) from the command
 //! line: check, case, run, sweep (with a progress bar), collect, slurm.
 
+use crate::analysis::hull_params;
 use crate::args::{CfdCaseArgs, CfdCommand, MeshArg};
 use crate::error::{CliError, Result};
 use crate::output::{Table, f, print_json, write_text};
@@ -179,14 +180,6 @@ fn level(m: MeshArg) -> MeshLevel {
         MeshArg::Medium => MeshLevel::Medium,
         MeshArg::Fine => MeshLevel::Fine,
     }
-}
-
-fn hull_params(design: &Design) -> Result<hugmb_hydro::HullParams> {
-    design.file.hull.params().map_err(|e| CliError::Flag {
-        flag: "--design",
-        value: "[hull]".into(),
-        allowed: e.to_string(),
-    })
 }
 
 /// The bow pose must be one the mechanism can take.

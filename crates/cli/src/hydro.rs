@@ -193,15 +193,7 @@ pub fn hydro(design: &Design, a: &HydroArgs) -> Result<()> {
     let st = study(design, a)?;
     // Reynolds number on the body length, with the force model's viscosity.
     let length = design.file.hull.length_m;
-    let hull = design
-        .file
-        .hull
-        .params()
-        .map_err(|e| crate::error::CliError::Flag {
-            flag: "--design",
-            value: "[hull]".into(),
-            allowed: e.to_string(),
-        })?;
+    let hull = crate::analysis::hull_params(design)?;
     let nu = hugmb_hydro::SlenderBodyModel::new(
         hull,
         design.file.hull.water_density_kg_m3,

@@ -534,15 +534,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
             "My = 0.8".to_string(),
         ]);
     }
-    let hull = design
-        .file
-        .hull
-        .params()
-        .map_err(|e| crate::error::CliError::Flag {
-            flag: "--design",
-            value: "[hull]".into(),
-            allowed: e.to_string(),
-        })?;
+    let hull = crate::analysis::hull_params(design)?;
     let nu = hugmb_hydro::SlenderBodyModel::new(hull, design.file.hull.water_density_kg_m3, 0.0).nu;
     let hydro_json = json!({
         "yaw_fit": hs.yaw, "pitch_fit": hs.pitch, "bow_extremes_Nm": hs.bow_extremes,
