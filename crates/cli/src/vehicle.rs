@@ -41,6 +41,30 @@ impl<'a> VehicleDesign<'a> {
         if self.table.is_some() { "cfd" } else { "model" }
     }
 
+    /// The CFD table's bow-angle ranges, deg: (alpha lo, hi), (beta lo, hi).
+    pub fn table_range(&self) -> Option<((f64, f64), (f64, f64))> {
+        let rows = self.table?;
+        let span = |q: fn(&Row) -> f64| {
+            rows.iter()
+                .map(q)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| {
+                    (a.0.min(v), a.1.max(v))
+                })
+        };
+        Some((span(|r| r.alpha_deg), span(|r| r.beta_deg)))
+    }
+
+    /// Whether a bow pose (deg) lies outside the CFD table's grid (the
+    /// correction is then extrapolated, or held).
+    pub fn outside_table(&self, alpha_deg: f64, beta_deg: f64) -> bool {
+        self.table_range().is_some_and(|((a0, a1), (b0, b1))| {
+            alpha_deg < a0 - 1e-9
+                || alpha_deg > a1 + 1e-9
+                || beta_deg < b0 - 1e-9
+                || beta_deg > b1 + 1e-9
+        })
+    }
+
     /// The design with its default loads: the committed CFD table where the
     /// design's hull is the default one, the model otherwise.
     pub fn default_for(design: &'a Design, table: Option<&'a [Row]>) -> Self {
@@ -923,6 +947,8 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                     json!({
                         "turning_radius_m": r.turning_radius_m,
                         "turning_radius_body_lengths": r.turning_radius_body_lengths,
+                        "outside_cfd_table": d.outside_table(t.alpha, t.beta),
+                        "cfd_table_range_deg": d.table_range().map(|(a, b)| json!({"alpha": [a.0, a.1], "beta": [b.0, b.1]})),
                         "turn": r, "paper_radius_m_at_minus30deg": pp::TURN_RADIUS_M, "body_length_m": v.hull.length,
                     }),
                 );
@@ -931,6 +957,13 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                 "{}",
                 turn_table("Steady turn (6-DOF)", &[("turn".into(), &r)]).render()
             );
+            if d.outside_table(t.alpha, t.beta) {
+                outln!(
+                    "note: the bow at alpha = {} deg, beta = {} deg is outside the CFD table's grid: its correction is extrapolated (use --hydro model to compare)",
+                    t.alpha,
+                    t.beta
+                );
+            }
         }
         VehicleCommand::Sweep(s) => {
             let sw = sweep(d, s.duration, s.dt)?;
@@ -942,6 +975,7 @@ pub fn vehicle(design: &Design, a: &VehicleArgs) -> Result<()> {
                     d,
                     json!({
                         "beta": sw.beta, "speed": sw.speed,
+                    "cfd_table_range_deg": d.table_range().map(|(a, b)| json!({"alpha": [a.0, a.1], "beta": [b.0, b.1]})),
                         "bow_ratio": sw.ratio.iter().map(|(k, r)| json!({"bow_ratio": k, "turn": r})).collect::<Vec<_>>(),
                         "inverse_radius_vs_beta_fit": sw.inverse_fit, "radius_vs_beta_fit": sw.radius_fit,
                         "depth_held_at_minus30deg": sw.held,
