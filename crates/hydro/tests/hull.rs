@@ -199,6 +199,7 @@ proptest! {
             fin_height: fin * d,
             fin_chord: 0.1 * length,
             fin_position: 0.85 * length,
+            bow_flooded: true,
         };
         if let Ok(p) = p.validated() {
             let m = added_mass(&p, 1025.0, -0.5 * p.length);
