@@ -830,7 +830,17 @@ fn vehicle_reads_a_coefficient_table() {
     assert_eq!(c["hydro"], "cfd");
     // -20 deg is on the table's grid; -30 deg is not, and says so.
     assert_eq!(c["outside_cfd_table"], false);
-    let far = json(&["vehicle", "turn", "--beta", "-30", "--duration", "20", "--dt", "0.05", "--json"]);
+    let far = json(&[
+        "vehicle",
+        "turn",
+        "--beta",
+        "-30",
+        "--duration",
+        "20",
+        "--dt",
+        "0.05",
+        "--json",
+    ]);
     assert_eq!(far["outside_cfd_table"], true);
     assert!(num(&c, "turning_radius_m") != plain);
     // Another hull has no committed table: --hydro cfd says so.
