@@ -157,11 +157,16 @@ fn a_table_correction_interpolates_scales_and_refuses_bad_grids() {
     let c = TableCorrection::new(&rows, &m, -0.8).unwrap();
     let d = c.delta(f64::to_radians(1.5), 0.0, 0.0, 0.5);
     assert!((d[0] - 1.15).abs() < 1e-9, "{d:?}");
-    // Twice the speed, four times the load; outside the grid, the edge.
+    // Twice the speed, four times the load; outside the grid the edge
+    // interval extends linearly for one interval (to 9 deg), then holds.
     let d = c.delta(f64::to_radians(1.5), 0.0, 0.0, 1.0);
     assert!((d[0] - 4.6).abs() < 1e-9);
+    let d = c.delta(f64::to_radians(7.5), 0.0, 0.0, 0.5);
+    assert!((d[0] - 1.75).abs() < 1e-9, "{d:?}");
     let d = c.delta(f64::to_radians(10.0), 0.0, 0.0, 0.5);
-    assert!((d[0] - 1.6).abs() < 1e-9);
+    assert!((d[0] - 1.9).abs() < 1e-9, "{d:?}");
+    let d = c.delta(f64::to_radians(-20.0), 0.0, 0.0, 0.5);
+    assert!((d[0] - 0.1).abs() < 1e-9, "{d:?}");
     let mut missing = grid();
     missing.pop();
     assert!(matches!(
