@@ -118,7 +118,13 @@ fn added_mass_is_positive_definite_and_consistent() {
     let m = added_mass(&p, rho, -0.8).unwrap();
     assert!((m - m.transpose()).amax() < 1e-12);
     // Sway added mass of a slender body of revolution is rho times its volume.
-    let body_v = volume(&p) - 2.0 * 0.5 * (0.15 + 0.08) * 0.4 * 0.01;
+    let body_v = hugmb_hydro::added_mass::integrate(
+        |x| std::f64::consts::PI * p.radius(x).powi(2),
+        0.0,
+        p.length,
+        4000,
+    );
+    assert!(body_v < volume(&p));
     assert!(
         (m[(1, 1)] - rho * body_v).abs() < 1e-3 * rho * body_v,
         "{} vs {}",
