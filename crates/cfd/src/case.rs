@@ -20,7 +20,9 @@
 //! `medium` h = L/(4 sqrt 2), `fine` h = L/8, all with the body at level 5,
 //! wings and fin at level 6, distance bands at levels 4 and 3, a wake box at
 //! level 2 and three prism layers: one refinement ratio sqrt(2) between
-//! levels (Celik et al. 2008 ask for more than 1.3). The box reaches 3 L
+//! levels (Celik et al. 2008 ask for more than 1.3). Cells for the default
+//! hull with its bow at home: draft 27 358, coarse 145 009, medium 291 344
+//! (fine not meshed yet). The box reaches 3 L
 //! upstream, 6 L downstream and 2 L to the sides (the setup measured on these
 //! machines, shared notes), shifted by a fraction of a cell so that no cell
 //! face lies on the axis or a wing's surface.
@@ -59,9 +61,9 @@ pub enum MeshLevel {
     /// A quick look (smoke tests, checking a setup): background L/4, the
     /// body at level 3, appendages at 4, one prism layer; not for numbers.
     Draft,
-    /// Background cell L/4 (about 1.5e5 cells for the default hull).
+    /// Background cell L/4 (1.45e5 cells for the default hull).
     Coarse,
-    /// Background cell L/(4 sqrt 2).
+    /// Background cell L/(4 sqrt 2) (2.9e5 cells for the default hull).
     Medium,
     /// Background cell L/8.
     Fine,
