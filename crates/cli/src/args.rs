@@ -140,17 +140,21 @@ pub struct StabilityArgs {
     pub json: bool,
 }
 
-/// A simulated duration in seconds, in (0, 100000].
-pub fn sim_duration_s(s: &str) -> Result<f64, String> {
-    let v = finite(s, 0.0, 1e5, "seconds")?;
+/// A finite number in (0, hi] (zero and below refused).
+fn positive_up_to(s: &str, hi: f64, unit: &str) -> Result<f64, String> {
+    let v = finite(s, 0.0, hi, unit)?;
     if v <= 0.0 {
         return Err(format!(
-            "{v} is out of range (expected seconds in (0, 100000])"
+            "{v} is out of range (expected {unit} in (0, {hi}])"
         ));
     }
     Ok(v)
 }
 
+/// A simulated duration in seconds, in (0, 100000].
+pub fn sim_duration_s(s: &str) -> Result<f64, String> {
+    positive_up_to(s, 1e5, "seconds")
+}
 /// A time step in seconds, in (0, 0.5].
 pub fn dt_s(s: &str) -> Result<f64, String> {
     let v = finite(s, 0.0, 0.5, "seconds")?;
@@ -642,13 +646,8 @@ pub fn amplitude_deg(s: &str) -> Result<f64, String> {
 
 /// A speed in m/s, (0, 5].
 pub fn speed_m_s(s: &str) -> Result<f64, String> {
-    let v = finite(s, 0.0, 5.0, "m/s")?;
-    if v <= 0.0 {
-        return Err(format!("{v} is out of range (expected m/s in (0, 5])"));
-    }
-    Ok(v)
+    positive_up_to(s, 5.0, "m/s")
 }
-
 /// `hydro` arguments.
 #[derive(Debug, Args)]
 pub struct HydroArgs {
@@ -705,15 +704,8 @@ pub fn density(s: &str) -> Result<f64, String> {
 
 /// A positive length or area.
 pub fn positive(s: &str) -> Result<f64, String> {
-    let v = finite(s, 0.0, 1e3, "a positive number")?;
-    if v <= 0.0 {
-        return Err(format!(
-            "{v} is out of range (expected a number in (0, 1000])"
-        ));
-    }
-    Ok(v)
+    positive_up_to(s, 1e3, "a number")
 }
-
 /// A whole number in [lo, hi].
 fn whole(s: &str, lo: u32, hi: u32) -> Result<u32, String> {
     let v: u32 = s
