@@ -17,6 +17,8 @@
 //! | [`sweep`] | manifests, resumable sweeps (mesh shared, warm starts), collect, Slurm export |
 //! | [`template`] | the `{{key}}` renderer of the dictionaries |
 //! | [`field`] | a 2D case's fields from foamToVTK, sampled on a grid for drawing |
+//! | [`freeturn`] | the 2D section running free (sixDoFRigidBodyMotion, the whole mesh moving): trajectory, circle fit |
+//! | [`plugin`] | the body-fixed thrust restraint (libhugmbThrust.so): source, build against v1912's headers |
 //! | [`flow2d`] | 2D unsteady flows on overset meshes (overPimpleDyMFoam): mesh writer, the cylinder validation, shedding analysis |
 //! | [`gci`](mod@gci) | grid convergence: Richardson extrapolation and the GCI (Celik et al. 2008) |
 //!
@@ -30,8 +32,10 @@ pub mod case;
 pub mod error;
 pub mod field;
 pub mod flow2d;
+pub mod freeturn;
 pub mod gci;
 pub mod parse;
+pub mod plugin;
 pub mod run;
 pub mod section;
 pub mod sweep;

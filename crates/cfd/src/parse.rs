@@ -38,10 +38,17 @@ fn rows(text: &str) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// The force history of the function object `name` in `case`, merged over
-/// the restart folders (`postProcessing/NAME/<start time>/`), later starts
-/// overriding the iterations they repeat.
-pub fn force_history(case: &Path, name: &str) -> Result<Vec<ForceSample>, CfdError> {
+/// The restart folders of the function object `name`
+/// (`postProcessing/NAME/<start time>/`) in time order, each with its
+/// files `<prefix>.dat` and `<prefix>_<start>.dat` in the order they were
+/// begun: a run restarted from the same time finds `<prefix>.dat` there and
+/// writes `<prefix>_<start>.dat` beside it, and the names keep the order
+/// (a copied case loses the modification times).
+fn restart_files(
+    case: &Path,
+    name: &str,
+    prefix: &str,
+) -> Result<Vec<(PathBuf, Vec<String>)>, CfdError> {
     let root = case.join("postProcessing").join(name);
     let mut starts: Vec<(f64, PathBuf)> = std::fs::read_dir(&root)
         .map_err(|e| CfdError::io(&root, e))?
@@ -52,35 +59,64 @@ pub fn force_history(case: &Path, name: &str) -> Result<Vec<ForceSample>, CfdErr
         })
         .collect();
     starts.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut out: Vec<ForceSample> = Vec::new();
-    let mut merge = |part: Vec<ForceSample>| {
-        if let Some(first) = part.first() {
-            out.retain(|s| s.iter < first.iter);
-        }
-        out.extend(part);
-    };
+    let mut out = Vec::new();
     for (_, dir) in starts {
-        // A run restarted from the same time finds force.dat there and
-        // writes force_<start>.dat beside it: the files in the order they
-        // were begun, which their names keep (a copied case loses the
-        // modification times).
-        let mut files: Vec<(usize, String, PathBuf)> = std::fs::read_dir(&dir)
+        let mut files: Vec<(usize, String)> = std::fs::read_dir(&dir)
             .map_err(|e| CfdError::io(&dir, e))?
             .filter_map(|e| e.ok())
             .filter_map(|e| {
-                let name = e.file_name().to_str()?.to_string();
-                let tail = name.strip_prefix("force")?.strip_suffix(".dat")?;
+                let n = e.file_name().to_str()?.to_string();
+                let tail = n.strip_prefix(prefix)?.strip_suffix(".dat")?;
                 (tail.is_empty() || tail.starts_with('_')).then_some(())?;
-                Some((name.len(), name, e.path()))
+                Some((n.len(), n))
             })
             .collect();
         files.sort();
-        for (_, name, path) in &files {
-            let f = rows(&read(path)?);
+        out.push((dir, files.into_iter().map(|(_, n)| n).collect()));
+    }
+    Ok(out)
+}
+
+/// Appends a restart's rows, dropping the earlier rows it repeats (from
+/// its first time on).
+fn merge_rows<T>(out: &mut Vec<T>, part: Vec<T>, time: impl Fn(&T) -> f64) {
+    if let Some(first) = part.first() {
+        let t0 = time(first);
+        out.retain(|s| time(s) < t0);
+    }
+    out.extend(part);
+}
+
+/// The rows of numbers of the function object `name`'s files `<prefix>*.dat`
+/// in `case`, merged over restarts (later starts overriding the times they
+/// repeat); each row starts with its time.
+pub fn restart_rows(case: &Path, name: &str, prefix: &str) -> Result<Vec<Vec<f64>>, CfdError> {
+    let mut out: Vec<Vec<f64>> = Vec::new();
+    for (dir, files) in restart_files(case, name, prefix)? {
+        for f in files {
+            let part: Vec<Vec<f64>> = rows(&read(&dir.join(f))?)
+                .into_iter()
+                .filter(|r| !r.is_empty())
+                .collect();
+            merge_rows(&mut out, part, |r| r[0]);
+        }
+    }
+    Ok(out)
+}
+
+/// The force history of the function object `name` in `case`, merged over
+/// the restart folders (`postProcessing/NAME/<start time>/`), later starts
+/// overriding the iterations they repeat.
+pub fn force_history(case: &Path, name: &str) -> Result<Vec<ForceSample>, CfdError> {
+    let mut out: Vec<ForceSample> = Vec::new();
+    for (dir, files) in restart_files(case, name, "force")? {
+        for name in &files {
+            let f = rows(&read(&dir.join(name))?);
             let m = rows(&read(
                 &dir.join(format!("moment{}", &name["force".len()..])),
             )?);
-            merge(
+            merge_rows(
+                &mut out,
                 f.iter()
                     .zip(&m)
                     .filter(|(a, b)| a.len() >= 4 && b.len() >= 4 && a[0] == b[0])
@@ -90,11 +126,13 @@ pub fn force_history(case: &Path, name: &str) -> Result<Vec<ForceSample>, CfdErr
                         moment: [b[1], b[2], b[3]],
                     })
                     .collect(),
+                |s| s.iter,
             );
         }
         if files.is_empty() && dir.join("forces.dat").exists() {
             // time (pressure)(viscous)[(porous)] for force then moment.
-            merge(
+            merge_rows(
+                &mut out,
                 rows(&read(&dir.join("forces.dat"))?)
                     .into_iter()
                     .filter(|r| r.len() == 13 || r.len() == 19)
@@ -110,6 +148,7 @@ pub fn force_history(case: &Path, name: &str) -> Result<Vec<ForceSample>, CfdErr
                         }
                     })
                     .collect(),
+                |s| s.iter,
             );
         }
     }

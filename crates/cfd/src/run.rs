@@ -266,7 +266,7 @@ pub fn mesh(case: &Path) -> Result<u64, CfdError> {
     cell_count(case)
 }
 
-fn cell_count(case: &Path) -> Result<u64, CfdError> {
+pub(crate) fn cell_count(case: &Path) -> Result<u64, CfdError> {
     let log = case.join("log.checkMesh");
     let text = std::fs::read_to_string(&log).map_err(|e| CfdError::io(&log, e))?;
     parse::cells(&text).ok_or_else(|| CfdError::Parse {

@@ -146,3 +146,70 @@ fn cylinder_overset_runs_and_resumes() {
     );
     assert_eq!(&h2[..h.len()], &h[..], "the first run's history is kept");
 }
+
+/// The free-running section end to end on the draft mesh: the propeller
+/// plugin built (or found), the case written and meshed, a fraction of a
+/// second of the moving mesh with the body-fixed thrust, the motion parsed
+/// (it starts at the set speed, moves forward, and its thrust holds it);
+/// then a longer end resumes from the written time, the history going on
+/// once each time, and the trajectory and result written.
+#[test]
+fn free_turn_moves_the_body_and_resumes() {
+    use hugmb_cfd::freeturn::{
+        self, FreeTurn, FreeTurnOptions, Propulsion, motion_history, run_free_turn,
+    };
+    if !openfoam() {
+        return;
+    }
+    let plugin = hugmb_cfd::plugin::build(None).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let case = dir.path();
+    let spec = FreeTurn {
+        hull: HullParams::default(),
+        beta: -30f64.to_radians(),
+        speed: 0.5,
+        mesh: MeshLevel::Draft,
+        propulsion: Propulsion::Thrust,
+        end_time_s: 0.1,
+        rho: 1025.0,
+        nu: 1.19e-6,
+    };
+    spec.write(case, Some(&plugin)).unwrap();
+    let opts = FreeTurnOptions {
+        stop_when_turned: false,
+        poll: std::time::Duration::from_millis(500),
+        ..FreeTurnOptions::default()
+    };
+    let mut seen = 0.0_f64;
+    let r = run_free_turn(case, &opts, &mut |t, _| seen = t).unwrap();
+    let h = motion_history(case).unwrap();
+    assert!(
+        r.steps > 5 && r.steps == h.len() as u64,
+        "{} steps",
+        r.steps
+    );
+    assert!((r.simulated_s - 0.1).abs() < 0.01, "{}", r.simulated_s);
+    let x0 = h[0].position_m[0];
+    let last = h.last().unwrap();
+    // Forward (+x), at about the set speed: the added mass takes part of
+    // it at the impulsive start, the propeller gives it back.
+    assert!(last.position_m[0] > x0 + 0.02, "{:?}", last);
+    let u = last.body_velocity()[0];
+    assert!(u > 0.2 && u < 0.6, "surge {u}");
+    // Too short for a turn: nothing fitted, nothing claimed.
+    assert!(r.turning_radius_m.is_none() && !r.converged_circle);
+    assert!(seen > 0.0, "progress was reported");
+    let log = std::fs::read_to_string(case.join("log.pimpleFoam")).unwrap();
+    assert!(log.contains("surge speed"), "the thrust restraint acted");
+    freeturn::set_end(case, 0.15).unwrap();
+    let r2 = run_free_turn(case, &opts, &mut |_, _| {}).unwrap();
+    let h2 = motion_history(case).unwrap();
+    assert!(r2.steps_this_run > 2 && (r2.simulated_s - 0.15).abs() < 0.01);
+    assert!(
+        h2.windows(2).all(|w| w[1].t_s > w[0].t_s),
+        "one sample a time"
+    );
+    let csv = std::fs::read_to_string(case.join(freeturn::TRAJECTORY_FILE)).unwrap();
+    assert_eq!(csv.lines().count(), h2.len() + 1);
+    assert!(case.join(freeturn::RESULT_FILE).is_file());
+}

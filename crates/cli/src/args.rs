@@ -837,6 +837,15 @@ pub enum CfdCommand {
     /// (overPimpleDyMFoam), run until its shedding is periodic; Strouhal number, mean drag and
     /// lift amplitude against the published values. Resumable: run it again on the same folder.
     Cylinder(CfdCylinderArgs),
+    /// The paper's free-running turn (Sect. 2.3): the 2D section with its bow fixed at beta,
+    /// released at speed in still water, free in surge, sway and yaw (sixDoFRigidBodyMotion, the
+    /// whole mesh moving with it), pushed by a propeller on its axis that holds the speed;
+    /// trajectory, heading and the fitted turning radius. Resumable: run it again on the same folder.
+    FreeTurn(CfdFreeTurnArgs),
+    /// Build the free turn's propeller (the OpenFOAM restraint libhugmbThrust.so) against
+    /// OpenFOAM v1912's headers: $FOAM_SRC, --openfoam-src, or Debian's source of the installed
+    /// package (fetched once, 45 MB, SHA-256 checked). Prints where it is.
+    Plugin(CfdPluginArgs),
     /// Draw a run 2D section's field (pressure coefficient or speed) as a colour map (SVG),
     /// sampled on a grid (CSV on request); the VTK it reads (foamToVTK) opens in ParaView.
     Field(CfdFieldArgs),
@@ -902,6 +911,74 @@ pub struct CfdCylinderArgs {
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// What pushes a free-running section.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PropulsionArg {
+    /// A propeller on the body axis holding the surge speed.
+    Thrust,
+    /// None: a coast from the initial speed (the paper's words taken literally).
+    None,
+}
+
+/// A bow-to-body length ratio L_B / L, (0, 0.5].
+pub fn bow_ratio(s: &str) -> Result<f64, String> {
+    positive_up_to(s, 0.5, "(L_B / L)")
+}
+
+/// A free run's length, s, (0, 3600].
+pub fn run_s(s: &str) -> Result<f64, String> {
+    positive_up_to(s, 3600.0, "s")
+}
+
+/// `cfd free-turn` arguments.
+#[derive(Debug, Args)]
+pub struct CfdFreeTurnArgs {
+    /// The bow's beta, degrees (fixed during the run).
+    #[arg(long, default_value = "-30", allow_hyphen_values = true, value_parser = angle_deg)]
+    pub beta: f64,
+    /// Initial (and held) speed, m/s (the paper's: 0.5).
+    #[arg(long, allow_hyphen_values = true, default_value = "0.5", value_parser = speed_m_s)]
+    pub speed: f64,
+    /// The bow's share of the length, L_B / L (the design's when absent; the paper's Fig 12b varies it).
+    #[arg(long, allow_hyphen_values = true, value_parser = bow_ratio)]
+    pub bow_ratio: Option<f64>,
+    /// Mesh level (draft: a smoke test, not for numbers).
+    #[arg(long, value_enum, default_value = "coarse")]
+    pub mesh: MeshArg,
+    /// What pushes the body.
+    #[arg(long, value_enum, default_value = "thrust")]
+    pub propulsion: PropulsionArg,
+    /// Longest run, s of flow time; it stops sooner once a whole turn is a circle.
+    #[arg(long, default_value = "120", allow_hyphen_values = true, value_parser = run_s)]
+    pub end: f64,
+    /// Run to the end even when a whole turn is fitted sooner.
+    #[arg(long)]
+    pub no_stop: bool,
+    /// MPI ranks (1: serial).
+    #[arg(long, allow_hyphen_values = true, default_value = "1", value_parser = ranks)]
+    pub np: u32,
+    /// OpenFOAM v1912 src/ folder with headers, for building the propeller plugin.
+    #[arg(long, value_name = "DIR")]
+    pub openfoam_src: Option<PathBuf>,
+    /// The case folder: written when it holds no case, resumed when it holds this one.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `cfd plugin` arguments.
+#[derive(Debug, Args)]
+pub struct CfdPluginArgs {
+    /// OpenFOAM v1912 src/ folder with headers (default: $FOAM_SRC, else Debian's source).
+    #[arg(long, value_name = "DIR")]
+    pub openfoam_src: Option<PathBuf>,
+    /// Print JSON.
     #[arg(long)]
     pub json: bool,
 }

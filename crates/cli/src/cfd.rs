@@ -132,6 +132,15 @@ pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
         }
         CfdCommand::Gci(a) => gci(a),
         CfdCommand::Cylinder(a) => cylinder(a),
+        CfdCommand::FreeTurn(a) => free_turn(design, a),
+        CfdCommand::Plugin(a) => {
+            let p = build_plugin(a.openfoam_src.as_deref())?;
+            if a.json {
+                return print_json(&json!({ "plugin": p }));
+            }
+            outln!("{}", p.display());
+            Ok(())
+        }
         CfdCommand::Field(a) => field(a),
         CfdCommand::Collect(a) => {
             let (mut rows, missing) = sweep::collect_all(&a.dir)?;
@@ -572,6 +581,185 @@ fn cylinder(a: &crate::args::CfdCylinderArgs) -> Result<()> {
         r.np
     );
     outln!("wrote {}", a.out.join("result.json").display());
+    Ok(())
+}
+
+/// The propeller plugin, built once (with a note on stderr when it is
+/// built now).
+fn build_plugin(src: Option<&std::path::Path>) -> Result<std::path::PathBuf> {
+    if let Some(p) = hugmb_cfd::plugin::find() {
+        return Ok(p);
+    }
+    eprintln!(
+        "building the propeller plugin {} (once; OpenFOAM's headers from {})",
+        hugmb_cfd::plugin::path().display(),
+        src.map_or_else(
+            || "$FOAM_SRC or Debian's source of the installed package".to_string(),
+            |s| s.display().to_string()
+        )
+    );
+    Ok(hugmb_cfd::plugin::build(src)?)
+}
+
+/// `cfd free-turn`: writes the case unless the folder holds it, runs it
+/// until a whole turn is a circle (or its end), with a progress bar on a
+/// terminal, and reports the fitted turn.
+fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
+    use crate::args::PropulsionArg;
+    use hugmb_cfd::freeturn::{self, FreeTurn, FreeTurnOptions, Propulsion};
+    let mut hull = hull_params(design)?;
+    if let Some(r) = a.bow_ratio {
+        hull.bow_ratio = r;
+    }
+    if a.bow_ratio.is_none() {
+        check_section_pose(design, a.beta)?;
+    }
+    let spec = FreeTurn {
+        hull,
+        beta: a.beta.to_radians(),
+        speed: a.speed,
+        mesh: level(a.mesh),
+        propulsion: match a.propulsion {
+            PropulsionArg::Thrust => Propulsion::Thrust,
+            PropulsionArg::None => Propulsion::None,
+        },
+        end_time_s: a.end,
+        rho: design.file.hull.water_density_kg_m3,
+        nu: NU_SEA,
+    };
+    spec.validate()?;
+    match freeturn::info(&a.out) {
+        Ok(existing) => {
+            let want = spec.info();
+            let same = existing.beta_deg == want.beta_deg
+                && existing.speed_m_s == want.speed_m_s
+                && existing.bow_ratio == want.bow_ratio
+                && existing.mesh == want.mesh
+                && existing.propulsion == want.propulsion;
+            if !same {
+                return Err(CliError::Flag {
+                    flag: "--out",
+                    value: a.out.display().to_string(),
+                    allowed: format!(
+                        "a new folder, or the same case (it holds beta {} deg, {} m/s, bow ratio {}, mesh {}, propulsion {})",
+                        existing.beta_deg,
+                        existing.speed_m_s,
+                        existing.bow_ratio,
+                        existing.mesh.name(),
+                        existing.propulsion.name()
+                    ),
+                });
+            }
+            if existing.end_time_s != a.end {
+                freeturn::set_end(&a.out, a.end)?;
+            }
+        }
+        Err(_) if std::fs::read_dir(&a.out).is_ok_and(|mut d| d.next().is_some()) => {
+            return Err(CliError::Flag {
+                flag: "--out",
+                value: a.out.display().to_string(),
+                allowed: "a new or empty folder, or one holding this free-turn case (it holds something else, left untouched)".into(),
+            });
+        }
+        Err(_) => {
+            let plugin = match spec.propulsion {
+                Propulsion::Thrust => Some(build_plugin(a.openfoam_src.as_deref())?),
+                Propulsion::None => None,
+            };
+            let info = spec.write(&a.out, plugin.as_deref())?;
+            eprintln!(
+                "wrote the free-turn case to {} (mass {:.1} kg and Izz {:.2} kg m^2 per metre of span; thrust {:.1} N at {} m/s)",
+                a.out.display(),
+                info.mass.mass_kg,
+                info.mass.inertia_kg_m2[2],
+                info.thrust_N,
+                info.speed_m_s
+            );
+        }
+    }
+    let opts = FreeTurnOptions {
+        np: a.np,
+        stop_when_turned: !a.no_stop,
+        ..FreeTurnOptions::default()
+    };
+    let bar = run_bar("ETA to the end time");
+    let mut progress = |t: f64, end: f64| {
+        if let Some(b) = &bar {
+            b.set_position((1000.0 * t / end).clamp(0.0, 1000.0) as u64);
+            b.set_message(format!("t = {t:.1} of {end:.0} s"));
+        }
+    };
+    let r = freeturn::run_free_turn(&a.out, &opts, &mut progress)?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    if a.json {
+        return print_json(&r);
+    }
+    let side = if r.heading_turned_deg >= 0.0 {
+        "starboard"
+    } else {
+        "port"
+    };
+    let mut t = Table::new(
+        &format!(
+            "free-running 2D section, beta = {} deg, {} m/s, bow ratio {} ({} mesh, {} cells, propulsion {}): {}",
+            r.case.beta_deg,
+            r.case.speed_m_s,
+            r.case.bow_ratio,
+            r.case.mesh.name(),
+            r.cells,
+            r.case.propulsion.name(),
+            if r.converged_circle {
+                "a whole turn, a circle"
+            } else {
+                "NOT a converged circle"
+            }
+        ),
+        &["quantity", "value"],
+    );
+    let opt = |v: Option<f64>, d: usize| v.map_or("-".to_string(), |x| f(x, d));
+    t.row(["turning radius, m".to_string(), opt(r.turning_radius_m, 3)]);
+    t.row([
+        "turning radius, body lengths".to_string(),
+        opt(r.turning_radius_body_lengths, 3),
+    ]);
+    t.row([
+        format!("heading turned, deg (to {side})"),
+        f(r.heading_turned_deg, 1),
+    ]);
+    if let Some(fit) = &r.fit {
+        t.row([
+            "fitted over, deg of heading".to_string(),
+            f(fit.heading_fitted_deg, 1),
+        ]);
+        t.row([
+            "circle residual (RMS), m".to_string(),
+            f(fit.circle_residual_m, 4),
+        ]);
+        t.row(["speed in the turn, m/s".to_string(), f(fit.speed_m_s, 3)]);
+        t.row(["yaw rate, deg/s".to_string(), f(fit.yaw_rate_deg_s, 2)]);
+        t.row(["drift angle, deg".to_string(), f(fit.drift_deg, 1)]);
+        t.row([
+            "speed / yaw rate, m".to_string(),
+            f(fit.radius_from_rates_m, 3),
+        ]);
+    }
+    t.row(["final speed, m/s".to_string(), f(r.final_speed_m_s, 3)]);
+    out!("{}", t.render());
+    outln!(
+        "{:.1} s simulated in {} steps; this run {:.0} s, {:.3} s a step on {} rank(s)",
+        r.simulated_s,
+        r.steps,
+        r.wall_s,
+        r.s_per_step,
+        r.np
+    );
+    outln!(
+        "wrote {} and {}",
+        a.out.join(freeturn::RESULT_FILE).display(),
+        a.out.join(freeturn::TRAJECTORY_FILE).display()
+    );
     Ok(())
 }
 

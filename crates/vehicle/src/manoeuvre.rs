@@ -106,24 +106,10 @@ fn water_track(samples: &[&Sample], current: [f64; 3]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Least-squares circle through points (Kasa's fit): centre and radius.
+/// Least-squares circle through points (Kasa's fit, shared with the 2D
+/// CFD's free-running turn in `hugmb_numerics::circle`): centre and radius.
 pub fn fit_circle(pts: &[(f64, f64)]) -> Option<((f64, f64), f64)> {
-    if pts.len() < 3 {
-        return None;
-    }
-    // x^2 + y^2 + D x + E y + F = 0.
-    let mut a = nalgebra::Matrix3::<f64>::zeros();
-    let mut b = nalgebra::Vector3::<f64>::zeros();
-    for &(x, y) in pts {
-        let row = nalgebra::Vector3::new(x, y, 1.0);
-        let rhs = -(x * x + y * y);
-        a += row * row.transpose();
-        b += row * rhs;
-    }
-    let s = a.lu().solve(&b)?;
-    let (cx, cy) = (-0.5 * s[0], -0.5 * s[1]);
-    let r2 = cx * cx + cy * cy - s[2];
-    (r2 > 0.0).then(|| ((cx, cy), r2.sqrt()))
+    hugmb_numerics::circle::fit_circle(pts).map(|c| (c.centre, c.radius))
 }
 
 /// A straight line fit y = a + b x with its coefficient of determination.
