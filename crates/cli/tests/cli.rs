@@ -1143,6 +1143,57 @@ fn cfd_case_and_bad_input() {
         &["--out", "left untouched"],
     );
     assert!(case.join("system/snappyHexMeshDict").exists());
+    // The free turn refuses what it cannot compute before writing anything,
+    // and a folder holding another case; a case without propulsion needs no
+    // plugin and is written, then refused when asked for another beta.
+    fails(
+        &["cfd", "free-turn", "--bow-ratio", "0.7", "--out", "x"],
+        &["--bow-ratio", "0.7"],
+    );
+    fails(
+        &["cfd", "free-turn", "--speed", "0", "--out", "x"],
+        &["--speed"],
+    );
+    fails(
+        &["cfd", "free-turn", "--propulsion", "oars", "--out", "x"],
+        &["--propulsion", "thrust", "none"],
+    );
+    fails(
+        &["cfd", "free-turn", "--beta", "-60", "--out", "x"],
+        &["beta"],
+    );
+    fails(
+        &["cfd", "free-turn", "--out", case.to_str().unwrap()],
+        &["--out", "left untouched"],
+    );
+    let ft = dir.path().join("ft");
+    hugmb_cfd::freeturn::FreeTurn {
+        hull: hugmb_hydro::HullParams::default(),
+        beta: -20f64.to_radians(),
+        speed: 0.5,
+        mesh: hugmb_cfd::MeshLevel::Draft,
+        propulsion: hugmb_cfd::freeturn::Propulsion::None,
+        end_time_s: 1.0,
+        rho: 1025.0,
+        nu: 1.19e-6,
+    }
+    .write(&ft, None)
+    .unwrap();
+    fails(
+        &[
+            "cfd",
+            "free-turn",
+            "--beta",
+            "-10",
+            "--mesh",
+            "draft",
+            "--propulsion",
+            "none",
+            "--out",
+            ft.to_str().unwrap(),
+        ],
+        &["--out", "beta -20 deg", "propulsion none"],
+    );
     // A Slurm export writes the array and its collect step.
     std::fs::write(&m, "[grid]\naoa_deg = [0, 3]\n").unwrap();
     let sl = dir.path().join("slurm");
