@@ -40,9 +40,11 @@
 //! The turning radius: Kasa's circle ([`hugmb_numerics::circle`]) through
 //! the centre of mass over the last whole turn of the heading (360 deg),
 //! once the heading has turned [`TRANSIENT_DEG`] beyond its start; the run
-//! stops once that turn is a circle (a turn still tightening is a spiral,
-//! and runs on). A run that ends before a whole turn is fitted over what it
-//! has, and says so (`converged_circle: false`, `heading_fitted_deg`).
+//! stops once the last two whole turns' radii agree within [`CIRCLE_TOL`]
+//! (the body sheds vortices and wobbles about its circle: the fit's residual
+//! says by how much; a turn still tightening changes from turn to turn). A
+//! run that ends sooner is fitted over what it has, and says so
+//! (`converged_circle: false`, `heading_fitted_deg`).
 
 use crate::case::{Body, CaseSpec, DEFAULT_MAX_ITER, Inflow, MeshLevel};
 use crate::error::CfdError;
@@ -88,8 +90,8 @@ pub const STRAIGHT_DRAG_SPEED_M_S: f64 = 0.5;
 /// Heading turned before the fit's window may begin, deg (the impulsive
 /// start's transient).
 pub const TRANSIENT_DEG: f64 = 90.0;
-/// The fit's residual below which a whole fitted turn is a converged
-/// circle, as a fraction of the radius.
+/// How closely the radii of the last two whole turns must agree for a
+/// converged circle, as a fraction of the radius.
 pub const CIRCLE_TOL: f64 = 0.02;
 
 /// What pushes the body.
@@ -452,7 +454,7 @@ impl FreeTurn {
                     ("end_time", g(self.end_time_s)),
                     ("dt", g(0.001 * lu)),
                     ("max_dt", g(0.01 * lu)),
-                    ("write_interval", g(5.0 * lu)),
+                    ("write_interval", g(2.0 * lu)),
                     ("patches", info.walls.join(" ")),
                     ("rho", g(self.rho)),
                 ],
@@ -597,10 +599,12 @@ pub struct TurnFit {
     pub turning_radius_m: f64,
     /// Its centre (x, y), m.
     pub centre_m: [f64; 2],
-    /// RMS distance of the fitted points from the circle, m.
+    /// RMS distance of the fitted points from the circle, m (the wobble of
+    /// a body that sheds vortices).
     pub circle_residual_m: f64,
-    /// Whether a whole turn was fitted and the residual is within
-    /// [`CIRCLE_TOL`] of the radius.
+    /// The radius fitted to the whole turn before, m, if the run has one.
+    pub previous_turn_radius_m: Option<f64>,
+    /// Whether the last two whole turns' radii agree within [`CIRCLE_TOL`].
     pub converged_circle: bool,
     /// The fit's window, s.
     pub fit_window_s: [f64; 2],
@@ -627,30 +631,52 @@ pub fn heading_turned_deg(hist: &[MotionSample]) -> f64 {
     }
 }
 
-/// Fits the turn: the last whole turn of the heading after the first
-/// [`TRANSIENT_DEG`] (or, short of one, everything after it when that spans
-/// at least 30 deg). `None` when the heading has not turned that far.
-pub fn fit_turn(hist: &[MotionSample]) -> Option<TurnFit> {
-    let first = hist.first()?;
-    let last = hist.last()?;
-    let h0 = first.heading_rad;
-    let turned = |s: &MotionSample| (s.heading_rad - h0).abs().to_degrees();
-    let start = hist.iter().position(|s| turned(s) >= TRANSIENT_DEG)?;
-    let end_h = last.heading_rad;
-    // The earliest sample after the transient within a whole turn of the end.
-    let from = (start..hist.len())
+/// The window of `hist` from the earliest sample after `start` within a
+/// whole turn of heading of sample `end` (inclusive), and the heading it
+/// spans, deg.
+fn whole_turn(hist: &[MotionSample], start: usize, end: usize) -> (usize, f64) {
+    let end_h = hist[end].heading_rad;
+    let from = (start..=end)
         .find(|&i| (end_h - hist[i].heading_rad).abs().to_degrees() <= 360.0)
         .unwrap_or(start);
-    let w = &hist[from..];
-    let fitted = (end_h - w[0].heading_rad).abs().to_degrees();
-    if w.len() < 10 || fitted < 30.0 {
-        return None;
-    }
+    (from, (end_h - hist[from].heading_rad).abs().to_degrees())
+}
+
+/// Kasa's circle through the centre of mass over `w`.
+fn circle(w: &[MotionSample]) -> Option<hugmb_numerics::circle::CircleFit> {
     let pts: Vec<(f64, f64)> = w
         .iter()
         .map(|s| (s.position_m[0], s.position_m[1]))
         .collect();
-    let c = hugmb_numerics::circle::fit_circle(&pts)?;
+    hugmb_numerics::circle::fit_circle(&pts)
+}
+
+/// Fits the turn: the last whole turn of the heading after the first
+/// [`TRANSIENT_DEG`] (or, short of one, everything after it when that spans
+/// at least 30 deg), and the whole turn before it when there is one. The
+/// turn is converged when both are whole turns whose radii agree within
+/// [`CIRCLE_TOL`]: a body that sheds vortices wobbles about its circle (the
+/// residual says by how much), but a turn still tightening or widening
+/// changes from one turn to the next. `None` when the heading has not
+/// turned that far.
+pub fn fit_turn(hist: &[MotionSample]) -> Option<TurnFit> {
+    let first = hist.first()?;
+    let h0 = first.heading_rad;
+    let turned = |s: &MotionSample| (s.heading_rad - h0).abs().to_degrees();
+    let start = hist.iter().position(|s| turned(s) >= TRANSIENT_DEG)?;
+    let end = hist.len() - 1;
+    let (from, fitted) = whole_turn(hist, start, end);
+    let w = &hist[from..];
+    if w.len() < 10 || fitted < 30.0 {
+        return None;
+    }
+    let c = circle(w)?;
+    // The whole turn before this one, if the run has it.
+    let previous = (from > start)
+        .then(|| whole_turn(hist, start, from))
+        .filter(|&(i, deg)| deg >= 359.0 && from - i >= 10)
+        .and_then(|(i, _)| circle(&hist[i..=from]))
+        .map(|p| p.radius);
     // Time-weighted means over the window (the steps are not uniform).
     let span = w[w.len() - 1].t_s - w[0].t_s;
     let mean = |f: &dyn Fn(&MotionSample) -> f64| {
@@ -672,8 +698,10 @@ pub fn fit_turn(hist: &[MotionSample]) -> Option<TurnFit> {
         turning_radius_m: c.radius,
         centre_m: [c.centre.0, c.centre.1],
         circle_residual_m: c.rms_residual,
-        converged_circle: fitted >= 359.0 && c.rms_residual <= CIRCLE_TOL * c.radius,
-        fit_window_s: [w[0].t_s, last.t_s],
+        previous_turn_radius_m: previous,
+        converged_circle: fitted >= 359.0
+            && previous.is_some_and(|p| (p - c.radius).abs() <= CIRCLE_TOL * c.radius),
+        fit_window_s: [w[0].t_s, hist[end].t_s],
         heading_fitted_deg: fitted,
         speed_m_s: speed,
         yaw_rate_deg_s: rate.to_degrees(),
@@ -686,11 +714,10 @@ pub fn fit_turn(hist: &[MotionSample]) -> Option<TurnFit> {
     })
 }
 
-/// Whether the run has what it needs: a whole turn after the transient
-/// that is a circle (a turn still tightening or widening is a spiral, whose
-/// fit misses by more than [`CIRCLE_TOL`]).
+/// Whether the run has what it needs: two whole turns after the transient
+/// whose radii agree (see [`fit_turn`]).
 pub fn has_circled(hist: &[MotionSample]) -> bool {
-    heading_turned_deg(hist).abs() >= TRANSIENT_DEG + 360.0
+    heading_turned_deg(hist).abs() >= TRANSIENT_DEG + 720.0
         && fit_turn(hist).is_some_and(|f| f.converged_circle)
 }
 
@@ -1099,11 +1126,17 @@ mod tests {
 
     #[test]
     fn a_steady_turn_is_fitted_over_its_last_whole_turn() {
-        let h = circle_history(3.6, 0.5, 10f64.to_radians(), 1.5);
+        let h = circle_history(3.6, 0.5, 10f64.to_radians(), 2.5);
         assert!(has_circled(&h));
         let f = fit_turn(&h).unwrap();
         assert!((f.turning_radius_m - 3.6).abs() < 1e-6, "{f:?}");
         assert!(f.converged_circle && f.circle_residual_m < 1e-6);
+        assert!((f.previous_turn_radius_m.unwrap() - 3.6).abs() < 1e-6);
+        // One whole turn only: fitted, but not known to be steady.
+        let one = circle_history(3.6, 0.5, 0.0, 1.5);
+        let g = fit_turn(&one).unwrap();
+        assert!(!g.converged_circle && g.previous_turn_radius_m.is_none());
+        assert!((g.heading_fitted_deg - 360.0).abs() < 0.2 && !has_circled(&one));
         assert!((f.heading_fitted_deg - 360.0).abs() < 0.2);
         assert!((f.speed_m_s - 0.5).abs() < 1e-9);
         assert!((f.radius_from_rates_m - 3.6).abs() < 1e-6);
@@ -1111,6 +1144,33 @@ mod tests {
         // to starboard of the nose.
         assert!((f.drift_deg - 10.0).abs() < 1e-6, "{}", f.drift_deg);
         assert!((f.yaw_rate_deg_s - (0.5f64 / 3.6).to_degrees()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_widening_turn_is_not_converged() {
+        // The radius grows 10 % a turn: each turn is nearly a circle, but
+        // the last two differ.
+        let (r0, v, dt) = (2.0, 0.5, 0.01);
+        let (mut x, mut y, mut c, mut t) = (0.0, 0.0, 0.0_f64, 0.0);
+        let mut h = Vec::new();
+        while c < 3.0 * std::f64::consts::TAU {
+            let r = r0 * (1.0 + 0.1 * c / std::f64::consts::TAU);
+            h.push(MotionSample {
+                t_s: t,
+                position_m: [x, y],
+                heading_rad: c,
+                velocity_m_s: [v * c.cos(), v * c.sin()],
+                yaw_rate_rad_s: v / r,
+            });
+            x += v * c.cos() * dt;
+            y += v * c.sin() * dt;
+            c += v / r * dt;
+            t += dt;
+        }
+        let f = fit_turn(&h).unwrap();
+        let p = f.previous_turn_radius_m.unwrap();
+        assert!(f.turning_radius_m > 1.05 * p, "{f:?}");
+        assert!(!f.converged_circle && !has_circled(&h));
     }
 
     #[test]

@@ -693,6 +693,8 @@ fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    let svg = a.out.join("trajectory.svg");
+    free_turn_figure(&a.out, &r, &svg)?;
     if a.json {
         return print_json(&r);
     }
@@ -756,11 +758,56 @@ fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
         r.np
     );
     outln!(
-        "wrote {} and {}",
+        "wrote {}, {} and {}",
         a.out.join(freeturn::RESULT_FILE).display(),
-        a.out.join(freeturn::TRAJECTORY_FILE).display()
+        a.out.join(freeturn::TRAJECTORY_FILE).display(),
+        svg.display()
     );
     Ok(())
+}
+
+/// The plan view of a free turn: the centre of mass's track and the fitted
+/// circle.
+pub(crate) fn free_turn_figure(
+    case: &std::path::Path,
+    r: &hugmb_cfd::freeturn::FreeTurnResult,
+    svg: &std::path::Path,
+) -> Result<()> {
+    use crate::plot::{self, Kind, Series};
+    let hist = hugmb_cfd::freeturn::motion_history(case)?;
+    // Plan view with north up: the mesh's x is the start's heading, y
+    // starboard (east when the start heads north).
+    let track: Vec<(f64, f64)> = hist
+        .iter()
+        .map(|m| (m.position_m[1], m.position_m[0]))
+        .collect();
+    let mut series = vec![Series::new("centre of mass", Kind::Line, track)];
+    if let Some(fit) = &r.fit {
+        let (cx, cy, rad) = (fit.centre_m[0], fit.centre_m[1], fit.turning_radius_m);
+        series.push(Series::new(
+            &format!("fitted circle, R = {:.3} m", rad),
+            Kind::Dashed,
+            (0..=180)
+                .map(|k| {
+                    let t = std::f64::consts::TAU * k as f64 / 180.0;
+                    (cy + rad * t.sin(), cx + rad * t.cos())
+                })
+                .collect(),
+        ));
+    }
+    plot::plan_chart(
+        svg,
+        &format!(
+            "Free-running 2D section, beta = {} deg, {} m/s, L_B/L = {} ({} s, CFD)",
+            r.case.beta_deg,
+            r.case.speed_m_s,
+            r.case.bow_ratio,
+            r.simulated_s.round()
+        ),
+        "across the start's heading, to starboard (m)",
+        "along the start's heading (m)",
+        &series,
+    )
 }
 
 /// `cfd field`: a 2D section's pressure coefficient or speed, sampled on a
