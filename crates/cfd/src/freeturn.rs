@@ -593,7 +593,7 @@ pub fn motion_history(case: &Path) -> Result<Vec<MotionSample>, CfdError> {
 }
 
 /// The turn fitted to a trajectory.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TurnFit {
     /// Radius of the circle through the centre of mass, m.
     pub turning_radius_m: f64,
@@ -604,6 +604,9 @@ pub struct TurnFit {
     pub circle_residual_m: f64,
     /// The radius fitted to the whole turn before, m, if the run has one.
     pub previous_turn_radius_m: Option<f64>,
+    /// The radius of every whole turn after the transient, oldest first
+    /// (counted back from the end; the last is `turning_radius_m`).
+    pub turn_radii_m: Vec<f64>,
     /// Whether the last two whole turns' radii agree within [`CIRCLE_TOL`].
     pub converged_circle: bool,
     /// The fit's window, s.
@@ -671,12 +674,25 @@ pub fn fit_turn(hist: &[MotionSample]) -> Option<TurnFit> {
         return None;
     }
     let c = circle(w)?;
-    // The whole turn before this one, if the run has it.
-    let previous = (from > start)
-        .then(|| whole_turn(hist, start, from))
-        .filter(|&(i, deg)| deg >= 359.0 && from - i >= 10)
-        .and_then(|(i, _)| circle(&hist[i..=from]))
-        .map(|p| p.radius);
+    // The whole turns before this one, back to the transient.
+    let mut turn_radii = Vec::new();
+    let mut to = from;
+    while to > start {
+        let (i, deg) = whole_turn(hist, start, to);
+        if deg < 359.0 || to - i < 10 {
+            break;
+        }
+        match circle(&hist[i..=to]) {
+            Some(p) => turn_radii.push(p.radius),
+            None => break,
+        }
+        to = i;
+    }
+    let previous = turn_radii.first().copied();
+    turn_radii.reverse();
+    if fitted >= 359.0 {
+        turn_radii.push(c.radius);
+    }
     // Time-weighted means over the window (the steps are not uniform).
     let span = w[w.len() - 1].t_s - w[0].t_s;
     let mean = |f: &dyn Fn(&MotionSample) -> f64| {
@@ -699,6 +715,7 @@ pub fn fit_turn(hist: &[MotionSample]) -> Option<TurnFit> {
         centre_m: [c.centre.0, c.centre.1],
         circle_residual_m: c.rms_residual,
         previous_turn_radius_m: previous,
+        turn_radii_m: turn_radii,
         converged_circle: fitted >= 359.0
             && previous.is_some_and(|p| (p - c.radius).abs() <= CIRCLE_TOL * c.radius),
         fit_window_s: [w[0].t_s, hist[end].t_s],
@@ -914,12 +931,12 @@ pub fn run_free_turn(
     let (fit, turned, final_speed, simulated) = summarise(&hist);
     let now = hist.len().saturating_sub(before) as u64;
     let result = FreeTurnResult {
-        turning_radius_m: fit.map(|f| f.turning_radius_m),
-        turning_radius_body_lengths: fit.map(|f| f.turning_radius_m / info.length_m),
+        turning_radius_m: fit.as_ref().map(|f| f.turning_radius_m),
+        turning_radius_body_lengths: fit.as_ref().map(|f| f.turning_radius_m / info.length_m),
         simulated_s: simulated,
         cells,
-        converged_circle: fit.is_some_and(|f| f.converged_circle),
-        circle_residual_m: fit.map(|f| f.circle_residual_m),
+        converged_circle: fit.as_ref().is_some_and(|f| f.converged_circle),
+        circle_residual_m: fit.as_ref().map(|f| f.circle_residual_m),
         fit,
         heading_turned_deg: turned,
         final_speed_m_s: final_speed,
@@ -1132,6 +1149,7 @@ mod tests {
         assert!((f.turning_radius_m - 3.6).abs() < 1e-6, "{f:?}");
         assert!(f.converged_circle && f.circle_residual_m < 1e-6);
         assert!((f.previous_turn_radius_m.unwrap() - 3.6).abs() < 1e-6);
+        assert_eq!(f.turn_radii_m.len(), 2, "{:?}", f.turn_radii_m);
         // One whole turn only: fitted, but not known to be steady.
         let one = circle_history(3.6, 0.5, 0.0, 1.5);
         let g = fit_turn(&one).unwrap();
@@ -1171,6 +1189,8 @@ mod tests {
         let p = f.previous_turn_radius_m.unwrap();
         assert!(f.turning_radius_m > 1.05 * p, "{f:?}");
         assert!(!f.converged_circle && !has_circled(&h));
+        // Oldest first, widening.
+        assert!(f.turn_radii_m.windows(2).all(|w| w[1] > w[0]));
     }
 
     #[test]

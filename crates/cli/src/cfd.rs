@@ -631,9 +631,10 @@ fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
     match freeturn::info(&a.out) {
         Ok(existing) => {
             let want = spec.info();
-            let same = existing.beta_deg == want.beta_deg
-                && existing.speed_m_s == want.speed_m_s
-                && existing.bow_ratio == want.bow_ratio
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
+            let same = close(existing.beta_deg, want.beta_deg)
+                && close(existing.speed_m_s, want.speed_m_s)
+                && close(existing.bow_ratio, want.bow_ratio)
                 && existing.mesh == want.mesh
                 && existing.propulsion == want.propulsion;
             if !same {
@@ -738,6 +739,14 @@ fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
         t.row([
             "circle residual (RMS), m".to_string(),
             f(fit.circle_residual_m, 4),
+        ]);
+        t.row([
+            "whole turns' radii (oldest first), m".to_string(),
+            fit.turn_radii_m
+                .iter()
+                .map(|r| f(*r, 3))
+                .collect::<Vec<_>>()
+                .join(", "),
         ]);
         t.row(["speed in the turn, m/s".to_string(), f(fit.speed_m_s, 3)]);
         t.row(["yaw rate, deg/s".to_string(), f(fit.yaw_rate_deg_s, 2)]);
