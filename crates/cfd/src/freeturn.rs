@@ -809,15 +809,24 @@ pub fn summarise(hist: &[MotionSample]) -> (Option<TurnFit>, f64, f64, f64) {
     )
 }
 
+/// The spacing of [`TRAJECTORY_FILE`]'s rows, s (the solver's steps are a
+/// few milliseconds; the motion's fastest wobble takes about a second).
+pub const TRAJECTORY_EVERY_S: f64 = 0.05;
+
 /// The trajectory as CSV: time, position, heading, body-axis velocity,
 /// speed, yaw rate, and the fluid's loads in body axes (X, Y per metre of
 /// span and N about the centre of mass) where the force history has the
-/// same step.
-pub fn trajectory_csv(hist: &[MotionSample], forces: &[ForceSample]) -> String {
+/// same step; a row at most every `every_s` (the first and last always).
+pub fn trajectory_csv(hist: &[MotionSample], forces: &[ForceSample], every_s: f64) -> String {
     let mut s =
         String::from("t_s,x_m,y_m,heading_deg,u_m_s,v_m_s,speed_m_s,yaw_rate_deg_s,X_N,Y_N,N_Nm\n");
     let mut j = 0;
-    for m in hist {
+    let mut kept = f64::NEG_INFINITY;
+    for (i, m) in hist.iter().enumerate() {
+        if m.t_s - kept < every_s - 1e-12 && i + 1 != hist.len() {
+            continue;
+        }
+        kept = m.t_s;
         while j < forces.len() && forces[j].iter < m.t_s - 1e-9 {
             j += 1;
         }
@@ -926,7 +935,7 @@ pub fn run_free_turn(
         });
     }
     let forces = parse::force_history(case, "forces").unwrap_or_default();
-    let csv = trajectory_csv(&hist, &forces);
+    let csv = trajectory_csv(&hist, &forces, TRAJECTORY_EVERY_S);
     crate::sweep::write_atomic(&case.join(TRAJECTORY_FILE), &csv)?;
     let (fit, turned, final_speed, simulated) = summarise(&hist);
     let now = hist.len().saturating_sub(before) as u64;
@@ -1227,7 +1236,7 @@ mod tests {
             force: [0.0, -10.0, 0.0],
             moment: [0.0, 0.0, 5.0],
         };
-        let csv = trajectory_csv(&[m], &[f]);
+        let csv = trajectory_csv(&[m], &[f], 0.0);
         let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
         // Heading +90 deg (nose along +y): a force along -y is drag (-X).
         assert!(
@@ -1238,7 +1247,7 @@ mod tests {
         // N about the centre of mass: 5 - (2 * -10) = 25.
         assert!((row[10].parse::<f64>().unwrap() - 25.0).abs() < 1e-6);
         // No force at that step: empty load columns.
-        let csv = trajectory_csv(&[m], &[]);
+        let csv = trajectory_csv(&[m], &[], 0.0);
         assert!(csv.lines().nth(1).unwrap().ends_with(",,"));
     }
 }

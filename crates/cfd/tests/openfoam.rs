@@ -210,6 +210,15 @@ fn free_turn_moves_the_body_and_resumes() {
         "one sample a time"
     );
     let csv = std::fs::read_to_string(case.join(freeturn::TRAJECTORY_FILE)).unwrap();
-    assert_eq!(csv.lines().count(), h2.len() + 1);
+    // One row every 0.05 s or so, the last step included.
+    let rows = csv.lines().count() - 1;
+    assert!((3..=6).contains(&rows), "{rows} rows");
+    let t_last: f64 = csv
+        .lines()
+        .last()
+        .and_then(|l| l.split(',').next())
+        .and_then(|t| t.parse().ok())
+        .unwrap();
+    assert!((t_last - h2.last().unwrap().t_s).abs() < 1e-5, "{t_last}");
     assert!(case.join(freeturn::RESULT_FILE).is_file());
 }
