@@ -807,7 +807,7 @@ pub(crate) fn free_turn_figure(
     plot::plan_chart(
         svg,
         &format!(
-            "Free-running 2D section, beta = {} deg, {} m/s, L_B/L = {} ({} s, CFD)",
+            "Free-running 2D section, beta = {:.1} deg, {} m/s, L_B/L = {} ({} s, CFD)",
             r.case.beta_deg,
             r.case.speed_m_s,
             r.case.bow_ratio,

@@ -19,6 +19,18 @@ struct Section {
     figures: Vec<(String, String)>,
 }
 
+/// (name, result JSON, trajectory CSV) of each committed free turn.
+macro_rules! free_turn_cases {
+    ($($name:literal),*) => {
+        [$((
+            $name,
+            include_str!(concat!("../../../designs/cfd/free-turn/", $name, "/free-turn-result.json")),
+            include_str!(concat!("../../../designs/cfd/free-turn/", $name, "/trajectory.csv")),
+        )),*]
+    };
+}
+const FREE_TURN_CASES: usize = 1;
+
 /// The interactive 3D view (canvas; its data inline so that it works
 /// offline from the report folder, where a browser would refuse to fetch a
 /// local JSON file).
@@ -729,6 +741,9 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
         figures: hfigs,
     });
 
+    // The paper's 2D free-running turn (Sect. 2.3), computed.
+    let fj = free_turn_section(dir, &mut sections)?;
+
     // The whole vehicle (Sects. 2.3 and 5; the paper's future work).
     let vj = vehicle_section(design, dir, &mut sections)?;
     let cj = if design.mass.is_some() {
@@ -754,6 +769,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
         "dynamics": dyn_json,
         "control": ctl_json,
         "hydro": hydro_json,
+        "free_turn": fj,
         "vehicle": vj,
         "coupled": cj,
         "synthesis": sj,
@@ -1231,6 +1247,117 @@ fn paper_vs_ours(summary: &serde_json::Value) -> Result<(Vec<serde_json::Value>,
         }));
     }
     Ok((rows, t))
+}
+
+/// The committed free-running 2D turns (designs/cfd/free-turn/<case>/:
+/// `hugmb cfd free-turn` results and their trajectories, 20 rows a second).
+const FREE_TURNS: [(&str, &str, &str); FREE_TURN_CASES] = free_turn_cases!("b-30");
+
+/// The paper's 2D free-running turn, computed (issue 15, session 9): the
+/// committed runs' table and their tracks in plan view.
+fn free_turn_section(dir: &Path, sections: &mut Vec<Section>) -> Result<serde_json::Value> {
+    use crate::plot::{self, Kind, Series};
+    let mut t = Table::new(
+        "Free-running 2D section (CFD, coarse mesh; the propeller holds 0.5 m/s along the body's axis)",
+        &[
+            "case",
+            "beta_deg",
+            "bow_ratio",
+            "simulated_s",
+            "heading_turned_deg",
+            "turning_radius_m",
+            "whole turns' radii (m)",
+            "circle_residual_m",
+            "converged_circle",
+            "paper_m",
+        ],
+    );
+    let mut series = Vec::new();
+    let mut rows = Vec::new();
+    for (name, result, csv) in FREE_TURNS {
+        let r: hugmb_cfd::freeturn::FreeTurnResult =
+            serde_json::from_str(result).map_err(|e| CliError::Flag {
+                flag: "report",
+                value: format!("designs/cfd/free-turn/{name}/free-turn-result.json"),
+                allowed: format!("the committed free-turn result: {e}"),
+            })?;
+        let opt = |v: Option<f64>, d: usize| v.map_or("-".to_string(), |x| f(x, d));
+        // The paper's Fig 11b (beta) and 12b (bow ratio) at 0.5 m/s.
+        let paper = match (r.case.beta_deg.round() as i64, r.case.bow_ratio) {
+            (-30, b) if (b - 0.125).abs() < 1e-9 => Some(3.616),
+            (-30, b) if (b - 0.25).abs() < 1e-9 => Some(0.392),
+            _ => None,
+        };
+        t.row([
+            name.to_string(),
+            f(r.case.beta_deg, 0),
+            f(r.case.bow_ratio, 3),
+            f(r.simulated_s, 1),
+            f(r.heading_turned_deg, 0),
+            opt(r.turning_radius_m, 3),
+            r.fit.as_ref().map_or("-".to_string(), |fit| {
+                fit.turn_radii_m
+                    .iter()
+                    .map(|x| f(*x, 2))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            }),
+            opt(r.circle_residual_m, 3),
+            r.converged_circle.to_string(),
+            opt(paper, 3),
+        ]);
+        // The track in plan view, north along the start's heading.
+        let track: Vec<(f64, f64)> = csv
+            .lines()
+            .skip(1)
+            .filter_map(|l| {
+                let mut w = l.split(',').skip(1);
+                let x: f64 = w.next()?.parse().ok()?;
+                let y: f64 = w.next()?.parse().ok()?;
+                Some((y, x))
+            })
+            .collect();
+        series.push(Series::new(
+            &format!(
+                "beta = {:.0} deg, L_B/L = {}",
+                r.case.beta_deg, r.case.bow_ratio
+            ),
+            Kind::Line,
+            track,
+        ));
+        rows.push(json!({
+            "case": name, "beta_deg": r.case.beta_deg, "bow_ratio": r.case.bow_ratio,
+            "turning_radius_m": r.turning_radius_m, "converged_circle": r.converged_circle,
+            "heading_turned_deg": r.heading_turned_deg, "simulated_s": r.simulated_s,
+            "paper_m": paper,
+        }));
+    }
+    let fig = "free_turn_tracks.svg";
+    plot::plan_chart(
+        &dir.join(fig),
+        "Free-running 2D section: the centre of mass's track (CFD, 0.5 m/s)",
+        "across the start's heading, to starboard (m)",
+        "along the start's heading (m)",
+        &series,
+    )?;
+    sections.push(Section {
+        title: "The paper's 2D free-running turn, computed (Sect. 2.3, Figs 9-12)".into(),
+        intro: "The paper's turning radii (Figs 11-12) come from a 2D body free in surge, sway and yaw. hugmb computes the same \
+                kind of run (hugmb cfd free-turn): the hull's 2D section (bow at beta, body, wings across the flow as in the \
+                paper's plane) moves with its whole mesh under OpenFOAM's six-DoF solver, a neutrally buoyant prism per metre \
+                of span, pushed by a propeller on its axis that holds 0.5 m/s. The run stops when its last two whole turns \
+                agree within 2 %, or at its end; the table says which. The 2D section sheds large vortices from its wings \
+                (fixed at straight running, its yaw moment swings through 81 N m per metre peak to peak, eleven times the bow's \
+                own mean moment at -30 deg), \
+                and the tracks show what that does to the turn: docs/VALIDATION.md (session 9) reads them."
+            .into(),
+        tables: vec![t],
+        figures: vec![(
+            fig.into(),
+            "The free-running 2D section's tracks (centre of mass) from the committed runs, released heading up the page.".into(),
+        )],
+    });
+    Ok(json!(rows))
 }
 
 /// The 2D unsteady path's validation (session 8): the committed result of
