@@ -134,8 +134,9 @@ pub struct MassProperties {
     pub mass_kg: f64,
     /// Centre of mass (x, y, z), m.
     pub centre_of_mass_m: [f64; 3],
-    /// Principal moments about the centre of mass (Ixx, Iyy, Izz), kg m^2;
-    /// only Izz (yaw) acts in the plane.
+    /// Moments of inertia about the axes through the centre of mass (Ixx,
+    /// Iyy, Izz), kg m^2; only Izz (yaw) acts in the plane (the product Ixy
+    /// of a turned bow does not, under the yaw-only constraint).
     pub inertia_kg_m2: [f64; 3],
 }
 
@@ -407,7 +408,9 @@ impl FreeTurn {
         let c = m.centre_of_mass_m;
         let restraint = match self.propulsion {
             Propulsion::Thrust => format!(
-                "    propeller\n    {{\n        sixDoFRigidBodyMotionRestraint hugmbThrust;\n        direction       (1 0 0);\n        thrust          {};\n        speed           {};\n        gain            {};\n    }}",
+                "    propeller\n    {{\n        sixDoFRigidBodyMotionRestraint hugmbThrust;\n        direction       (1 0 0);\n        position        ({} 0 {});\n        thrust          {};\n        speed           {};\n        gain            {};\n    }}",
+                g(c[0]),
+                g(c[2]),
                 g(info.thrust_N),
                 g(self.speed),
                 g(info.speed_gain_N_s_m)
@@ -622,8 +625,16 @@ pub struct TurnFit {
     /// heading).
     pub drift_deg: f64,
     /// Mean speed over mean yaw rate, m (the radius of a steady turn from
-    /// the rates alone: a check on the fit).
-    pub radius_from_rates_m: f64,
+    /// the rates alone: a check on the fit); `None` without a mean yaw rate.
+    pub radius_from_rates_m: Option<f64>,
+    /// Reversals of the turn's direction (by more than [`TRANSIENT_DEG`] of
+    /// heading back from a turn's furthest heading) in the whole run; the
+    /// fit uses only what followed the last one.
+    #[serde(default)]
+    pub reversals: u32,
+    /// The direction of the fitted turn: `starboard` or `port`.
+    #[serde(default)]
+    pub turn_direction: String,
 }
 
 /// Heading turned since the start, deg.
@@ -632,6 +643,44 @@ pub fn heading_turned_deg(hist: &[MotionSample]) -> f64 {
         (Some(a), Some(b)) => (b.heading_rad - a.heading_rad).to_degrees(),
         _ => 0.0,
     }
+}
+
+/// The reversals of the turn's direction in `hist` and where the last turn
+/// began: a reversal is the heading coming back by more than
+/// [`TRANSIENT_DEG`] from its furthest value in the turn's direction (a
+/// wobble of less does not count); the last turn begins at that furthest
+/// heading (the run's first sample when there was none).
+pub fn reversals(hist: &[MotionSample]) -> (u32, usize) {
+    let Some(first) = hist.first() else {
+        return (0, 0);
+    };
+    let lim = TRANSIENT_DEG.to_radians();
+    let (mut n, mut begin) = (0_u32, 0_usize);
+    // The turn's direction (0 until it has one) and its furthest heading.
+    let (mut dir, mut ext, mut at) = (0.0_f64, first.heading_rad, 0_usize);
+    for (i, s) in hist.iter().enumerate() {
+        let d = s.heading_rad - ext;
+        if dir == 0.0 {
+            // The first turn begins at the release.
+            if d.abs() > lim {
+                dir = d.signum();
+                ext = s.heading_rad;
+                at = i;
+            }
+            continue;
+        }
+        if d * dir > 0.0 {
+            ext = s.heading_rad;
+            at = i;
+        } else if -d * dir > lim {
+            n += 1;
+            begin = at;
+            dir = -dir;
+            ext = s.heading_rad;
+            at = i;
+        }
+    }
+    (n, begin)
 }
 
 /// The window of `hist` from the earliest sample after `start` within a
@@ -663,10 +712,13 @@ fn circle(w: &[MotionSample]) -> Option<hugmb_numerics::circle::CircleFit> {
 /// changes from one turn to the next. `None` when the heading has not
 /// turned that far.
 pub fn fit_turn(hist: &[MotionSample]) -> Option<TurnFit> {
-    let first = hist.first()?;
-    let h0 = first.heading_rad;
+    let (reversals, turn_start) = reversals(hist);
+    let h0 = hist.get(turn_start)?.heading_rad;
     let turned = |s: &MotionSample| (s.heading_rad - h0).abs().to_degrees();
-    let start = hist.iter().position(|s| turned(s) >= TRANSIENT_DEG)?;
+    let start = turn_start
+        + hist[turn_start..]
+            .iter()
+            .position(|s| turned(s) >= TRANSIENT_DEG)?;
     let end = hist.len() - 1;
     let (from, fitted) = whole_turn(hist, start, end);
     let w = &hist[from..];
@@ -723,11 +775,9 @@ pub fn fit_turn(hist: &[MotionSample]) -> Option<TurnFit> {
         speed_m_s: speed,
         yaw_rate_deg_s: rate.to_degrees(),
         drift_deg: drift.to_degrees(),
-        radius_from_rates_m: if rate != 0.0 {
-            speed / rate.abs()
-        } else {
-            f64::INFINITY
-        },
+        radius_from_rates_m: (rate != 0.0).then(|| speed / rate.abs()),
+        reversals,
+        turn_direction: if rate >= 0.0 { "starboard" } else { "port" }.into(),
     })
 }
 
@@ -789,8 +839,9 @@ pub struct FreeTurnResult {
     pub steps_this_run: u64,
     /// Wall time of this run (meshing included when it meshed), s.
     pub wall_s: f64,
-    /// Solver wall time per step of this run, s.
-    pub s_per_step: f64,
+    /// Solver wall time per step of this run, s (`None` when this run took
+    /// no step: a finished case run again).
+    pub s_per_step: Option<f64>,
     /// MPI ranks of this run.
     pub np: u32,
 }
@@ -953,11 +1004,7 @@ pub fn run_free_turn(
         steps: hist.len() as u64,
         steps_this_run: now,
         wall_s: t0.elapsed().as_secs_f64(),
-        s_per_step: if now > 0 {
-            solver_s / now as f64
-        } else {
-            f64::NAN
-        },
+        s_per_step: (now > 0).then(|| solver_s / now as f64),
         np,
     };
     let json = serde_json::to_string_pretty(&result).map_err(|e| CfdError::Parse {
@@ -1051,6 +1098,18 @@ mod tests {
         let dm = get("constant/dynamicMeshDict");
         assert!(dm.contains("sixDoFRigidBodyMotionRestraint hugmbThrust;"));
         assert!(dm.contains("plugin/libhugmbThrust.so"));
+        // The thrust's line is the shaft line (y = 0), not through the
+        // centre of mass, which a turned bow moves off the axis.
+        let m = t.mass();
+        assert!(m.centre_of_mass_m[1].abs() > 1e-4);
+        assert!(
+            dm.contains(&format!(
+                "position        ({} 0 {});",
+                g(m.centre_of_mass_m[0]),
+                g(-0.5)
+            )),
+            "{dm}"
+        );
         assert!(dm.contains("sixDoFRigidBodyMotionConstraint plane;"));
         assert!(dm.contains("velocity        (5.000000000e-1 0 0);"), "{dm}");
         assert!(!dm.contains("{{"));
@@ -1166,11 +1225,46 @@ mod tests {
         assert!((g.heading_fitted_deg - 360.0).abs() < 0.2 && !has_circled(&one));
         assert!((f.heading_fitted_deg - 360.0).abs() < 0.2);
         assert!((f.speed_m_s - 0.5).abs() < 1e-9);
-        assert!((f.radius_from_rates_m - 3.6).abs() < 1e-6);
+        assert!((f.radius_from_rates_m.unwrap() - 3.6).abs() < 1e-6);
+        assert_eq!((f.reversals, f.turn_direction.as_str()), (0, "starboard"));
         // Heading lags the course by the drift: the velocity points 10 deg
         // to starboard of the nose.
         assert!((f.drift_deg - 10.0).abs() < 1e-6, "{}", f.drift_deg);
         assert!((f.yaw_rate_deg_s - (0.5f64 / 3.6).to_degrees()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_reversed_turn_is_fitted_after_its_reversal() {
+        // One and a half turns to starboard at 0.4 m, then two and a half to
+        // port at 0.5 m: only the port turns count.
+        let mut h = circle_history(0.4, 0.5, 0.0, 1.5);
+        let last = *h.last().unwrap();
+        let port: Vec<MotionSample> = circle_history(0.5, 0.5, 0.0, 2.5)
+            .into_iter()
+            .skip(1)
+            .map(|m| MotionSample {
+                t_s: last.t_s + m.t_s,
+                position_m: [
+                    last.position_m[0] + m.position_m[0],
+                    last.position_m[1] - m.position_m[1],
+                ],
+                heading_rad: last.heading_rad - m.heading_rad,
+                velocity_m_s: [m.velocity_m_s[0], -m.velocity_m_s[1]],
+                yaw_rate_rad_s: -m.yaw_rate_rad_s,
+            })
+            .collect();
+        h.extend(port);
+        let (n, begin) = reversals(&h);
+        assert_eq!(n, 1);
+        assert!((h[begin].t_s - last.t_s).abs() < 1e-9, "{}", h[begin].t_s);
+        let f = fit_turn(&h).unwrap();
+        assert_eq!(f.reversals, 1);
+        assert_eq!(f.turn_direction, "port");
+        assert!((f.turning_radius_m - 0.5).abs() < 1e-6, "{f:?}");
+        assert!(f.converged_circle && f.turn_radii_m.len() == 2);
+        assert!(f.fit_window_s[0] > last.t_s);
+        // A wobble of less than the transient is not a reversal.
+        assert_eq!(reversals(&circle_history(1.0, 0.5, 0.0, 2.0)).0, 0);
     }
 
     #[test]

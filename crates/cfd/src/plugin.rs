@@ -20,9 +20,11 @@
 //! -DNoRepository -fPIC`), the ones Debian built the libraries with.
 //!
 //! Where it lives: `$HUGMB_OPENFOAM_PLUGIN` when set, else
-//! `$XDG_CACHE_HOME/hugmb/openfoam-v1912/libhugmbThrust.so` (or under
-//! `~/.cache`). A case gets its own copy (`plugin/`), so a case folder
-//! moved to a cluster carries what it needs.
+//! `$XDG_CACHE_HOME/hugmb/openfoam-v1912/libhugmbThrust-<stamp>.so` (or
+//! under `~/.cache`; the stamp is a hash of the source and the flags, so a
+//! changed source is built anew). A case gets its own copy
+//! (`plugin/libhugmbThrust.so`), so a case folder moved to a cluster carries
+//! what it needs.
 
 use crate::error::CfdError;
 use std::path::{Path, PathBuf};
@@ -63,11 +65,42 @@ fn cache_dir() -> PathBuf {
     base.join("hugmb").join("openfoam-v1912")
 }
 
-/// Where the library is (or will be built).
+/// The compiler's flags (v1912's wmake rules for linux64Gcc).
+const FLAGS: [&str; 12] = [
+    "-std=c++11",
+    "-m64",
+    "-pthread",
+    "-DOPENFOAM=1912",
+    "-DWM_DP",
+    "-DWM_LABEL_SIZE=32",
+    "-O2",
+    "-DNoRepository",
+    "-ftemplate-depth-100",
+    "-fPIC",
+    "-shared",
+    "-I.",
+];
+
+/// A stamp of the source and the flags (FNV-1a, 64 bits): the cached
+/// library's name carries it, so a changed source is built anew rather than
+/// an old build reused.
+pub fn stamp() -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for part in [HEADER, SOURCE].iter().chain(FLAGS.iter()) {
+        for b in part.bytes().chain(std::iter::once(0)) {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    format!("{h:016x}")
+}
+
+/// Where the library is (or will be built): `$HUGMB_OPENFOAM_PLUGIN`, else
+/// the cache, named with the source's [`stamp`].
 pub fn path() -> PathBuf {
     std::env::var_os("HUGMB_OPENFOAM_PLUGIN")
         .map(PathBuf::from)
-        .unwrap_or_else(|| cache_dir().join(LIBRARY))
+        .unwrap_or_else(|| cache_dir().join(format!("libhugmbThrust-{}.so", &stamp()[..12])))
 }
 
 /// The library, if it is built.
@@ -238,20 +271,7 @@ pub fn build(source: Option<&Path>) -> Result<PathBuf, CfdError> {
     }
     let scratch = work.join("lnInclude");
     let mut gxx = Command::new("g++");
-    gxx.current_dir(&work).args([
-        "-std=c++11",
-        "-m64",
-        "-pthread",
-        "-DOPENFOAM=1912",
-        "-DWM_DP",
-        "-DWM_LABEL_SIZE=32",
-        "-O2",
-        "-DNoRepository",
-        "-ftemplate-depth-100",
-        "-fPIC",
-        "-shared",
-        "-I.",
-    ]);
+    gxx.current_dir(&work).args(FLAGS);
     for d in INCLUDE_DIRS {
         gxx.arg("-I").arg(ln_include(&src, d, &scratch)?);
     }
@@ -259,8 +279,13 @@ pub fn build(source: Option<&Path>) -> Result<PathBuf, CfdError> {
     gxx.arg("hugmbThrust.C")
         .arg("-o")
         .arg(&tmp)
-        .args(["-Xlinker", "--no-as-needed"])
-        .args(["-lOpenFOAM", "-lsixDoFRigidBodyMotion"]);
+        .args(["-Xlinker", "--no-as-needed"]);
+    // A full install keeps its libraries in $FOAM_LIBBIN; Debian's are on
+    // the linker's own path.
+    if let Some(bin) = std::env::var_os("FOAM_LIBBIN") {
+        gxx.arg("-L").arg(bin);
+    }
+    gxx.args(["-lOpenFOAM", "-lsixDoFRigidBodyMotion"]);
     run(&mut gxx, "g++ (the hugmbThrust plugin)")?;
     std::fs::rename(&tmp, &lib).map_err(|e| CfdError::io(&lib, e))?;
     Ok(lib)
@@ -291,5 +316,15 @@ mod tests {
             assert!(e.to_string().contains("openfoam_src"), "{e}");
         }
         assert!(!has_headers(d.path()));
+    }
+
+    #[test]
+    fn the_stamp_follows_the_source() {
+        let a = stamp();
+        assert_eq!(a.len(), 16);
+        assert_eq!(a, stamp(), "deterministic");
+        if std::env::var_os("HUGMB_OPENFOAM_PLUGIN").is_none() {
+            assert!(path().to_string_lossy().contains(&a[..12]));
+        }
     }
 }

@@ -199,8 +199,9 @@ fn free_turn_moves_the_body_and_resumes() {
     // Too short for a turn: nothing fitted, nothing claimed.
     assert!(r.turning_radius_m.is_none() && !r.converged_circle);
     assert!(seen > 0.0, "progress was reported");
-    let log = std::fs::read_to_string(case.join("log.pimpleFoam")).unwrap();
-    assert!(log.contains("surge speed"), "the thrust restraint acted");
+    // The impulsive start hands part of the speed to the water at once; the
+    // propeller (the plugin's restraint) gives it back.
+    assert!(u > h[0].body_velocity()[0] + 0.01, "{u} after {:?}", h[0]);
     freeturn::set_end(case, 0.15).unwrap();
     let r2 = run_free_turn(case, &opts, &mut |_, _| {}).unwrap();
     let h2 = motion_history(case).unwrap();

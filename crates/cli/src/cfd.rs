@@ -752,18 +752,22 @@ fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
         t.row(["yaw rate, deg/s".to_string(), f(fit.yaw_rate_deg_s, 2)]);
         t.row(["drift angle, deg".to_string(), f(fit.drift_deg, 1)]);
         t.row([
+            "direction, reversals before it".to_string(),
+            format!("{}, {}", fit.turn_direction, fit.reversals),
+        ]);
+        t.row([
             "speed / yaw rate, m".to_string(),
-            f(fit.radius_from_rates_m, 3),
+            opt(fit.radius_from_rates_m, 3),
         ]);
     }
     t.row(["final speed, m/s".to_string(), f(r.final_speed_m_s, 3)]);
     out!("{}", t.render());
     outln!(
-        "{:.1} s simulated in {} steps; this run {:.0} s, {:.3} s a step on {} rank(s)",
+        "{:.1} s simulated in {} steps; this run {:.0} s, {} s a step on {} rank(s)",
         r.simulated_s,
         r.steps,
         r.wall_s,
-        r.s_per_step,
+        opt(r.s_per_step, 3),
         r.np
     );
     outln!(

@@ -29,6 +29,7 @@ Foam::sixDoFRigidBodyMotionRestraints::hugmbThrust::hugmbThrust
 :
     sixDoFRigidBodyMotionRestraint(name, dict),
     direction_(1, 0, 0),
+    position_(Zero),
     thrust_(0),
     speed_(0),
     gain_(0)
@@ -44,12 +45,12 @@ void Foam::sixDoFRigidBodyMotionRestraints::hugmbThrust::restrain
     vector& restraintMoment
 ) const
 {
-    // The shaft line in the global frame: it turns with the hull.
+    // The shaft line in the global frame: it turns and moves with the hull.
     const vector axis = motion.orientation() & direction_;
-    const scalar u = motion.v() & axis;
+    const scalar u = motion.velocity(motion.centreOfMass()) & axis;
     const scalar t = max(scalar(0), thrust_ + gain_*(speed_ - u));
 
-    restraintPosition = motion.centreOfMass();
+    restraintPosition = motion.transform(position_);
     restraintForce = t*axis;
     restraintMoment = Zero;
 
@@ -74,6 +75,7 @@ bool Foam::sixDoFRigidBodyMotionRestraints::hugmbThrust::read
             << "direction has zero length" << abort(FatalError);
     }
     direction_ /= n;
+    sDoFRBMRCoeffs_.readEntry("position", position_);
     sDoFRBMRCoeffs_.readEntry("thrust", thrust_);
     sDoFRBMRCoeffs_.readEntry("speed", speed_);
     sDoFRBMRCoeffs_.readEntry("gain", gain_);
@@ -92,6 +94,7 @@ void Foam::sixDoFRigidBodyMotionRestraints::hugmbThrust::write
 ) const
 {
     os.writeEntry("direction", direction_);
+    os.writeEntry("position", position_);
     os.writeEntry("thrust", thrust_);
     os.writeEntry("speed", speed_);
     os.writeEntry("gain", gain_);

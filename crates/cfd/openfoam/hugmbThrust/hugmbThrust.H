@@ -7,11 +7,11 @@ Class
     Foam::sixDoFRigidBodyMotionRestraints::hugmbThrust
 
 Description
-    A force along a body-fixed direction through the centre of mass: the
-    thrust of a propeller on the shaft line, which turns with the hull (the
+    A force along a body-fixed direction through a body-fixed point (the
+    shaft line): the thrust of a propeller, which turns with the hull (the
     stock restraints act in the global frame or along the velocity). Its
-    magnitude holds the surge speed u (the velocity along the direction)
-    at the set speed:
+    magnitude holds the surge speed u (the velocity of the centre of mass
+    along the direction) at the set speed:
 
         T = max(0, thrust + gain*(speed - u))
 
@@ -25,6 +25,7 @@ Description
         {
             sixDoFRigidBodyMotionRestraint hugmbThrust;
             direction   (1 0 0);    // body axes
+            position    (-0.8 0 -0.5); // on the shaft line, at t = 0
             thrust      289;        // N
             speed       0.5;        // m/s
             gain        1156;       // N s/m
@@ -50,6 +51,9 @@ class hugmbThrust
     //- Unit thrust direction, body axes
     vector direction_;
 
+    //- A point of the thrust's line where it was at the start
+    point position_;
+
     //- Thrust at the set speed, N
     scalar thrust_;
 
@@ -72,8 +76,8 @@ public:
 
     virtual ~hugmbThrust() = default;
 
-    //- The thrust's point (the centre of mass), force and moment, global
-    //  frame
+    //- The thrust's point (on its line, moving with the body), force and
+    //  moment, global frame
     virtual void restrain
     (
         const sixDoFRigidBodyMotion& motion,
