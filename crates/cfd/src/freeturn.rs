@@ -25,17 +25,20 @@
 //! 0.5 m/s; its trajectories are circles run at a steady speed, and its Fig
 //! 12a varies that speed, so its speed was held): [`Propulsion::Thrust`], a
 //! propeller on the body axis (the project's restraint `hugmbThrust`,
-//! [`crate::plugin`]) whose thrust is the straight-running drag at the set
+//! [`crate::plugin`]; its line is the shaft line y = 0, at the centre of
+//! mass's station, so a centre of mass that a turned bow moves off the
+//! axis feels its moment) whose thrust is the straight-running drag at the set
 //! speed plus a proportional hold of the surge speed,
 //! T = max(0, D0 (V/V0)^2 + K (V - u)), D0 the 2D section's own drag at
 //! beta = 0 ([`STRAIGHT_DRAG_N_PER_M`], the committed CFD result), K = 2
 //! D0 / V (as stiff again as the drag's own speed dependence). Or
-//! [`Propulsion::None`]: the paper's words taken literally, a coast from
-//! the initial speed.
+//! [`Propulsion::None`]: the paper's words taken literally, a coast.
 //!
 //! The start: the body at the set speed in water at rest (the paper's
 //! initial condition), an impulsive start that hands part of its momentum
-//! to the added mass at once; the fit ignores the first quarter turn.
+//! to the added mass at once (at beta = -30 deg the first step leaves
+//! 0.231 of the 0.5 m/s: a coast starts from there); the fit ignores the
+//! first quarter turn.
 //!
 //! The turning radius: Kasa's circle ([`hugmb_numerics::circle`]) through
 //! the centre of mass over the last whole turn of the heading (360 deg),
@@ -44,7 +47,10 @@
 //! (the body sheds vortices and wobbles about its circle: the fit's residual
 //! says by how much; a turn still tightening changes from turn to turn). A
 //! run that ends sooner is fitted over what it has, and says so
-//! (`converged_circle: false`, `heading_fitted_deg`).
+//! (`converged_circle: false`, `heading_fitted_deg`). A turn whose
+//! direction reverses (the heading coming back by more than a quarter turn
+//! from its furthest value: the 2D section's own shedding can flip it) is
+//! fitted only after its last reversal, and the result counts them.
 
 use crate::case::{Body, CaseSpec, DEFAULT_MAX_ITER, Inflow, MeshLevel};
 use crate::error::CfdError;

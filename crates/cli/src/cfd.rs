@@ -795,7 +795,9 @@ pub(crate) fn free_turn_figure(
         .map(|m| (m.position_m[1], m.position_m[0]))
         .collect();
     let mut series = vec![Series::new("centre of mass", Kind::Line, track)];
-    if let Some(fit) = &r.fit {
+    // The circle only where a whole turn was fitted (an arc's circle says
+    // little).
+    if let Some(fit) = r.fit.as_ref().filter(|f| f.heading_fitted_deg >= 359.0) {
         let (cx, cy, rad) = (fit.centre_m[0], fit.centre_m[1], fit.turning_radius_m);
         series.push(Series::new(
             &format!("fitted circle, R = {:.3} m", rad),
