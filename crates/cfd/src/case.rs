@@ -452,6 +452,17 @@ pub struct CaseInfo {
     pub section: bool,
 }
 
+/// The water's density and viscosity, each in its range, naming the field.
+pub(crate) fn check_fluid(rho: f64, nu: f64) -> Result<(), CfdError> {
+    if !(rho > 100.0 && rho < 3000.0) {
+        return Err(CfdError::invalid("rho", rho, "100 < rho < 3000 kg/m^3"));
+    }
+    if !(nu > 1e-8 && nu < 1e-3) {
+        return Err(CfdError::invalid("nu", nu, "1e-8 < nu < 1e-3 m^2/s"));
+    }
+    Ok(())
+}
+
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
 }
@@ -527,16 +538,7 @@ impl CaseSpec {
                 }
             }
         }
-        if !(self.rho > 100.0 && self.rho < 3000.0) {
-            return Err(CfdError::invalid(
-                "rho",
-                self.rho,
-                "100 < rho < 3000 kg/m^3",
-            ));
-        }
-        if !(self.nu > 1e-8 && self.nu < 1e-3) {
-            return Err(CfdError::invalid("nu", self.nu, "1e-8 < nu < 1e-3 m^2/s"));
-        }
+        check_fluid(self.rho, self.nu)?;
         if !(10..=100_000).contains(&self.max_iter) {
             return Err(CfdError::invalid("max_iter", self.max_iter, "10 to 100000"));
         }

@@ -857,20 +857,7 @@ pub fn run_unsteady(
     if !has_mesh(case) {
         mesh(case)?;
     }
-    run::set_control(
-        case,
-        &[
-            ("stopAt", "endTime".into()),
-            ("endTime", num(info.end_time_s)),
-        ],
-    )?;
-    let np = opts.np.max(1);
-    if np > 1 {
-        run::set_subdomains(case, np)?;
-        if !case.join("processor0").exists() {
-            step(case, "decomposePar", &["-force", "-latestTime"], 1)?;
-        }
-    }
+    let np = run::prepare_transient(case, info.end_time_s, opts.np)?;
     let before = parse::force_history(case, "forces")
         .map(|h| h.len())
         .unwrap_or(0);
@@ -891,9 +878,7 @@ pub fn run_unsteady(
         },
     )?;
     let solver_s = t0.elapsed().as_secs_f64();
-    if np > 1 {
-        step(case, "reconstructPar", &["-latestTime"], 1)?;
-    }
+    run::reconstruct(case, np)?;
     let hist = parse::force_history(case, "forces")?;
     let now = hist.len().saturating_sub(before) as u64;
     Ok((hist, now, solver_s))

@@ -55,7 +55,7 @@
 use crate::case::{Body, CaseSpec, DEFAULT_MAX_ITER, Inflow, MeshLevel};
 use crate::error::CfdError;
 use crate::parse::{self, ForceSample};
-use crate::run::{self, step};
+use crate::run;
 use crate::section::{Polygon, SPAN, planform};
 use crate::template::render;
 use hugmb_hydro::HullParams;
@@ -308,16 +308,7 @@ impl FreeTurn {
                 "0 < end <= 3600 s",
             ));
         }
-        if !(self.rho > 100.0 && self.rho < 3000.0) {
-            return Err(CfdError::invalid(
-                "rho",
-                self.rho,
-                "100 < rho < 3000 kg/m^3",
-            ));
-        }
-        if !(self.nu > 1e-8 && self.nu < 1e-3) {
-            return Err(CfdError::invalid("nu", self.nu, "1e-8 < nu < 1e-3 m^2/s"));
-        }
+        crate::case::check_fluid(self.rho, self.nu)?;
         self.hull
             .validated()
             .map_err(|e| CfdError::invalid("hull", e.to_string(), "a valid hull"))?;
@@ -953,20 +944,7 @@ pub fn run_free_turn(
     } else {
         run::mesh(case)?
     };
-    run::set_control(
-        case,
-        &[
-            ("stopAt", "endTime".into()),
-            ("endTime", g(info.end_time_s)),
-        ],
-    )?;
-    let np = opts.np.max(1);
-    if np > 1 {
-        run::set_subdomains(case, np)?;
-        if !case.join("processor0").exists() {
-            step(case, "decomposePar", &["-force", "-latestTime"], 1)?;
-        }
-    }
+    let np = run::prepare_transient(case, info.end_time_s, opts.np)?;
     let before = motion_history(case).map(|h| h.len()).unwrap_or(0);
     let ts = Instant::now();
     run::watch(case, "pimpleFoam", np, opts.poll, || {
@@ -981,9 +959,7 @@ pub fn run_free_turn(
         }
     })?;
     let solver_s = ts.elapsed().as_secs_f64();
-    if np > 1 {
-        step(case, "reconstructPar", &["-latestTime"], 1)?;
-    }
+    run::reconstruct(case, np)?;
     let hist = motion_history(case)?;
     if hist.is_empty() {
         return Err(CfdError::Parse {

@@ -410,6 +410,36 @@ pub(crate) fn set_subdomains(case: &Path, np: u32) -> Result<(), CfdError> {
     std::fs::write(&p, text + "\n").map_err(|e| CfdError::io(&p, e))
 }
 
+/// Readies a transient case for a run to `end_time_s` on `np` ranks: the
+/// end time set (and stopAt reset, after a run that was told to stop), and
+/// for `np > 1` the decomposition, made from the latest written time unless
+/// one is there. Returns the ranks.
+pub(crate) fn prepare_transient(case: &Path, end_time_s: f64, np: u32) -> Result<u32, CfdError> {
+    set_control(
+        case,
+        &[
+            ("stopAt", "endTime".into()),
+            ("endTime", format!("{end_time_s}")),
+        ],
+    )?;
+    let np = np.max(1);
+    if np > 1 {
+        set_subdomains(case, np)?;
+        if !case.join("processor0").exists() {
+            step(case, "decomposePar", &["-force", "-latestTime"], 1)?;
+        }
+    }
+    Ok(np)
+}
+
+/// After a run on `np` ranks, its latest time reconstructed into the case.
+pub(crate) fn reconstruct(case: &Path, np: u32) -> Result<(), CfdError> {
+    if np > 1 {
+        step(case, "reconstructPar", &["-latestTime"], 1)?;
+    }
+    Ok(())
+}
+
 /// Runs the solver `app` in `case` (appending to `log.<app>`), calling
 /// `done` every `poll`; once it says the run is done, the solver is told
 /// to write and stop. Returns the log's text; a failing solver is reported
