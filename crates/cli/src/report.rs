@@ -1249,7 +1249,7 @@ fn paper_vs_ours(summary: &serde_json::Value) -> Result<(Vec<serde_json::Value>,
     Ok((rows, t))
 }
 
-/// The committed free-running 2D turns (designs/cfd/free-turn/<case>/:
+/// The committed free-running 2D turns (`designs/cfd/free-turn/<case>/`:
 /// `hugmb cfd free-turn` results and their trajectories, 20 rows a second).
 const FREE_TURNS: [(&str, &str, &str); FREE_TURN_CASES] = free_turn_cases!("b0", "b-30");
 
