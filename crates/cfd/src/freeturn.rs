@@ -468,7 +468,7 @@ impl FreeTurn {
             ));
         }
         let allrun = "#!/bin/sh\n# The steps of this case, as `hugmb cfd free-turn` runs them (it also stops\n\
-             # the solver once a whole turn is fitted). Debian's OpenFOAM needs WM_PROJECT_DIR.\n\
+             # the solver once its last two whole turns agree). Debian's OpenFOAM needs WM_PROJECT_DIR.\n\
              cd \"${0%/*}\" || exit 1\nexport WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}\n\
              (cd mesh3d && blockMesh > log.blockMesh 2>&1 &&\n \
              surfaceFeatureExtract > log.surfaceFeatureExtract 2>&1 &&\n \
@@ -790,7 +790,7 @@ pub fn has_circled(hist: &[MotionSample]) -> bool {
 pub struct FreeTurnOptions {
     /// MPI ranks (1: serial).
     pub np: u32,
-    /// Whether to stop once a whole turn is fitted as a circle.
+    /// Whether to stop once the last two whole turns agree.
     pub stop_when_turned: bool,
     /// How often the motion is read.
     pub poll: Duration,
@@ -919,8 +919,9 @@ pub fn has_mesh(case: &Path) -> bool {
 }
 
 /// Runs a written free-turn case (meshing it first if it has no mesh,
-/// resuming from its latest written time otherwise) until a whole turn is
-/// fitted or its end time, calling `progress(time, end)`; writes
+/// resuming from its latest written time otherwise) until its last two
+/// whole turns agree ([`has_circled`]) or its end time, calling
+/// `progress(time, end)`; writes
 /// [`TRAJECTORY_FILE`] and [`RESULT_FILE`] into the case.
 pub fn run_free_turn(
     case: &Path,

@@ -952,10 +952,10 @@ pub struct CfdFreeTurnArgs {
     /// What pushes the body.
     #[arg(long, value_enum, default_value = "thrust")]
     pub propulsion: PropulsionArg,
-    /// Longest run, s of flow time; it stops sooner once a whole turn is a circle.
+    /// Longest run, s of flow time; it stops sooner once its last two whole turns agree.
     #[arg(long, default_value = "120", allow_hyphen_values = true, value_parser = run_s)]
     pub end: f64,
-    /// Run to the end even when a whole turn is fitted sooner.
+    /// Run to the end even when two whole turns agree sooner.
     #[arg(long)]
     pub no_stop: bool,
     /// MPI ranks (1: serial).

@@ -602,8 +602,8 @@ fn build_plugin(src: Option<&std::path::Path>) -> Result<std::path::PathBuf> {
 }
 
 /// `cfd free-turn`: writes the case unless the folder holds it, runs it
-/// until a whole turn is a circle (or its end), with a progress bar on a
-/// terminal, and reports the fitted turn.
+/// until its last two whole turns agree (or its end), with a progress bar
+/// on a terminal, and reports the fitted turn.
 fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
     use crate::args::PropulsionArg;
     use hugmb_cfd::freeturn::{self, FreeTurn, FreeTurnOptions, Propulsion};
@@ -706,7 +706,7 @@ fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
     };
     let mut t = Table::new(
         &format!(
-            "free-running 2D section, beta = {} deg, {} m/s, bow ratio {} ({} mesh, {} cells, propulsion {}): {}",
+            "free-running 2D section, beta = {:.1} deg, {} m/s, bow ratio {} ({} mesh, {} cells, propulsion {}): {}",
             r.case.beta_deg,
             r.case.speed_m_s,
             r.case.bow_ratio,
@@ -714,9 +714,9 @@ fn free_turn(design: &Design, a: &crate::args::CfdFreeTurnArgs) -> Result<()> {
             r.cells,
             r.case.propulsion.name(),
             if r.converged_circle {
-                "a whole turn, a circle"
+                "its last two whole turns agree"
             } else {
-                "NOT a converged circle"
+                "NOT converged (no two whole turns that agree)"
             }
         ),
         &["quantity", "value"],
