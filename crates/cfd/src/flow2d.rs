@@ -435,11 +435,7 @@ pub fn set_end(case: &Path, end_time_s: f64) -> Result<(), CfdError> {
 }
 
 fn write_info(dir: &Path, info: &Flow2dInfo) -> Result<(), CfdError> {
-    let json = serde_json::to_string_pretty(info).map_err(|e| CfdError::Parse {
-        path: dir.join(INFO_FILE),
-        what: e.to_string(),
-    })?;
-    crate::sweep::write_atomic(&dir.join(INFO_FILE), &(json + "\n"))
+    crate::sweep::write_json_atomic(&dir.join(INFO_FILE), info)
 }
 
 /// The laminar circular cylinder of the unsteady path's validation.

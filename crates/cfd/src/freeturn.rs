@@ -301,13 +301,7 @@ impl FreeTurn {
                 "0 < speed <= 5 m/s",
             ));
         }
-        if !(self.end_time_s > 0.0 && self.end_time_s <= 3600.0) {
-            return Err(CfdError::invalid(
-                "end_time_s",
-                self.end_time_s,
-                "0 < end <= 3600 s",
-            ));
-        }
+        check_end(self.end_time_s)?;
         crate::case::check_fluid(self.rho, self.nu)?;
         self.hull
             .validated()
@@ -519,22 +513,25 @@ pub fn info(case: &Path) -> Result<FreeTurnInfo, CfdError> {
     run::read_json(&case.join(INFO_FILE))
 }
 
-/// Moves a written case's end time (a longer or shorter run of it).
-pub fn set_end(case: &Path, end_time_s: f64) -> Result<(), CfdError> {
-    if !(end_time_s > 0.0 && end_time_s <= 3600.0) {
-        return Err(CfdError::invalid(
+/// The end time's range, naming the field.
+fn check_end(end_time_s: f64) -> Result<(), CfdError> {
+    if end_time_s > 0.0 && end_time_s <= 3600.0 {
+        Ok(())
+    } else {
+        Err(CfdError::invalid(
             "end_time_s",
             end_time_s,
             "0 < end <= 3600 s",
-        ));
+        ))
     }
+}
+
+/// Moves a written case's end time (a longer or shorter run of it).
+pub fn set_end(case: &Path, end_time_s: f64) -> Result<(), CfdError> {
+    check_end(end_time_s)?;
     let mut i = info(case)?;
     i.end_time_s = end_time_s;
-    let json = serde_json::to_string_pretty(&i).map_err(|e| CfdError::Parse {
-        path: case.join(INFO_FILE),
-        what: e.to_string(),
-    })?;
-    crate::sweep::write_atomic(&case.join(INFO_FILE), &(json + "\n"))
+    crate::sweep::write_json_atomic(&case.join(INFO_FILE), &i)
 }
 
 /// One time step of the body's motion (the mesh's frame: x forward at the
@@ -818,7 +815,7 @@ pub struct FreeTurnResult {
     pub simulated_s: f64,
     /// Cells of the mesh.
     pub cells: u64,
-    /// Whether a whole turn was fitted within [`CIRCLE_TOL`].
+    /// Whether the last two whole turns' radii agree within [`CIRCLE_TOL`].
     pub converged_circle: bool,
     /// RMS residual of the circle fit, m.
     pub circle_residual_m: Option<f64>,
@@ -913,11 +910,6 @@ pub fn trajectory_csv(hist: &[MotionSample], forces: &[ForceSample], every_s: f6
     s
 }
 
-/// Whether the case has its mesh.
-pub fn has_mesh(case: &Path) -> bool {
-    run::has_mesh(case)
-}
-
 /// Runs a written free-turn case (meshing it first if it has no mesh,
 /// resuming from its latest written time otherwise) until its last two
 /// whole turns agree ([`has_circled`]) or its end time, calling
@@ -940,7 +932,7 @@ pub fn run_free_turn(
         ));
     }
     let t0 = Instant::now();
-    let cells = if has_mesh(case) {
+    let cells = if run::has_mesh(case) {
         run::cell_count(case)?
     } else {
         run::mesh(case)?
@@ -990,11 +982,7 @@ pub fn run_free_turn(
         s_per_step: (now > 0).then(|| solver_s / now as f64),
         np,
     };
-    let json = serde_json::to_string_pretty(&result).map_err(|e| CfdError::Parse {
-        path: case.join(RESULT_FILE),
-        what: e.to_string(),
-    })?;
-    crate::sweep::write_atomic(&case.join(RESULT_FILE), &(json + "\n"))?;
+    crate::sweep::write_json_atomic(&case.join(RESULT_FILE), &result)?;
     Ok(result)
 }
 

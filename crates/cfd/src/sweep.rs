@@ -384,13 +384,18 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<(), CfdError> {
     std::fs::rename(&tmp, path).map_err(|e| CfdError::io(path, e))
 }
 
-/// Writes a case's result where a sweep and `collect` find it.
-pub fn record_result(case: &Path, r: &CaseResult) -> Result<(), CfdError> {
-    let text = serde_json::to_string_pretty(r).map_err(|e| CfdError::Parse {
-        path: case.join(RESULT_FILE),
+/// Writes `value` to `path` as pretty JSON, atomically.
+pub fn write_json_atomic<T: serde::Serialize>(path: &Path, value: &T) -> Result<(), CfdError> {
+    let text = serde_json::to_string_pretty(value).map_err(|e| CfdError::Parse {
+        path: path.to_path_buf(),
         what: e.to_string(),
     })?;
-    write_atomic(&case.join(RESULT_FILE), &text)?;
+    write_atomic(path, &(text + "\n"))
+}
+
+/// Writes a case's result where a sweep and `collect` find it.
+pub fn record_result(case: &Path, r: &CaseResult) -> Result<(), CfdError> {
+    write_json_atomic(&case.join(RESULT_FILE), r)?;
     let _ = std::fs::remove_file(case.join(FAILURE_FILE));
     Ok(())
 }

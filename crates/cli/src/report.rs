@@ -29,7 +29,6 @@ macro_rules! free_turn_cases {
         )),*]
     };
 }
-const FREE_TURN_CASES: usize = 5;
 
 /// The interactive 3D view (canvas; its data inline so that it works
 /// offline from the report folder, where a browser would refuse to fetch a
@@ -1251,8 +1250,8 @@ fn paper_vs_ours(summary: &serde_json::Value) -> Result<(Vec<serde_json::Value>,
 
 /// The committed free-running 2D turns (`designs/cfd/free-turn/<case>/`:
 /// `hugmb cfd free-turn` results and their trajectories, 20 rows a second).
-const FREE_TURNS: [(&str, &str, &str); FREE_TURN_CASES] =
-    free_turn_cases!("b0", "b-30", "b0-r0.25", "b-20-r0.25", "b-30-r0.25");
+const FREE_TURNS: &[(&str, &str, &str)] =
+    &free_turn_cases!("b0", "b-30", "b0-r0.25", "b-20-r0.25", "b-30-r0.25");
 
 /// The paper's 2D free-running turn, computed (issue 15, session 9): the
 /// committed runs' table and their tracks in plan view.
