@@ -22,6 +22,7 @@
 //! | [`flow2d`] | 2D unsteady flows on overset meshes (overPimpleDyMFoam): mesh writer, the cylinder validation, shedding analysis |
 //! | [`axisym`] | the SUBOFF hull on a wedge with its wall resolved: the 3D pipeline's mesh and wall function separated from the model |
 //! | [`plate`] | a flat plate: the wall treatments of nu_t (resolved, nutk, Spalding) against one another and the plate lines |
+//! | [`wall`] | where a finished case's friction acts along the hull: local C_f and y+ from the nose to the tail |
 //! | [`gci`](mod@gci) | grid convergence: Richardson extrapolation and the GCI (Celik et al. 2008) |
 //!
 //! Units: SI and radians inside; the far-field velocity is the water's
@@ -46,7 +47,8 @@ mod steady;
 pub mod suboff;
 pub mod sweep;
 pub mod template;
+pub mod wall;
 
 pub use case::{Body, CaseSpec, Freestream, Inflow, MeshLevel, WallFunction};
 pub use error::CfdError;
-pub use run::{CaseResult, RunOptions, run_case};
+pub use run::{CaseResult, Criterion, RunOptions, run_case};

@@ -217,6 +217,19 @@ pub fn yplus(case: &Path) -> Option<(f64, f64)> {
 /// ASCII (`value nonuniform List<vector> N ( (x y z) ... )`), or None when
 /// the patch or its list is not there.
 pub fn patch_vectors(field_text: &str, patch: &str) -> Option<Vec<[f64; 3]>> {
+    patch_list(field_text, patch, "List<vector>", 3)
+        .map(|v| v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect())
+}
+
+/// The values of a scalar field on one patch (`value nonuniform
+/// List<scalar> N ( ... )`), or None when the patch or its list is not
+/// there (a uniform value is not a list: None as well).
+pub fn patch_scalars(field_text: &str, patch: &str) -> Option<Vec<f64>> {
+    patch_list(field_text, patch, "List<scalar>", 1)
+}
+
+/// A patch's `nonuniform` list of `kind` with `width` numbers an entry, flat.
+fn patch_list(field_text: &str, patch: &str, kind: &str, width: usize) -> Option<Vec<f64>> {
     let bf = field_text.find("boundaryField")?;
     let rest = &field_text[bf..];
     let at = rest
@@ -229,26 +242,34 @@ pub fn patch_vectors(field_text: &str, patch: &str) -> Option<Vec<[f64; 3]>> {
         .find(|(_, l)| l.trim() == patch)?
         .0;
     let rest = &rest[at..];
-    let list = rest.find("List<vector>")?;
-    let rest = &rest[list + "List<vector>".len()..];
+    // The list must be this patch's: before the patch's closing brace.
+    let close = rest.find('}')?;
+    let list = rest[..close].find(kind)?;
+    let rest = &rest[list + kind.len()..];
     let open = rest.find('(')?;
     let n: usize = rest[..open].trim().parse().ok()?;
-    let mut out = Vec::with_capacity(n);
+    let mut out = Vec::with_capacity(n * width);
+    let first = rest[open + 1..].lines().next().unwrap_or("").trim();
+    if !first.is_empty() {
+        // A short list, written on one line: `3(1 2 3)`, `2((0 0 1) (0 1 0))`.
+        out = numbers(first.trim_end_matches(';'));
+        return (out.len() == n * width).then_some(out);
+    }
     for line in rest[open + 1..].lines() {
         let t = line.trim();
         if t.is_empty() {
             continue;
         }
-        if t == ")" || out.len() == n {
+        if t == ")" || out.len() == n * width {
             break;
         }
         let v = numbers(t);
-        if v.len() != 3 {
+        if v.len() != width {
             return None;
         }
-        out.push([v[0], v[1], v[2]]);
+        out.extend(v);
     }
-    (out.len() == n).then_some(out)
+    (out.len() == n * width).then_some(out)
 }
 
 /// The cell count `checkMesh` printed.
@@ -322,6 +343,23 @@ mod tests {
         assert!(patch_vectors(text, "outlet").is_none());
         // A short list is refused, not read as the whole.
         assert!(patch_vectors(&text.replace("(-0.25 2 0)\n", ""), "plate").is_none());
+    }
+
+    #[test]
+    fn reads_one_patch_of_a_scalar_field_long_short_or_uniform() {
+        let text = "FoamFile { }\ninternalField uniform 0;\nboundaryField\n{\n    hull\n    {\n        \
+                    type calculated;\n        value nonuniform List<scalar> \n3\n(\n0.5\n-1e-3\n2\n)\n;\n    }\n    \
+                    bow\n    {\n        type calculated;\n        value nonuniform List<scalar> 2(4 5);\n    }\n    \
+                    fin\n    {\n        type calculated;\n        value uniform 1;\n    }\n    \
+                    wings\n    {\n        type calculated;\n        value nonuniform List<vector> 1((1 2 3));\n    }\n}\n";
+        assert_eq!(patch_scalars(text, "hull").unwrap(), vec![0.5, -1e-3, 2.0]);
+        assert_eq!(patch_scalars(text, "bow").unwrap(), vec![4.0, 5.0]);
+        assert_eq!(patch_vectors(text, "wings").unwrap(), vec![[1.0, 2.0, 3.0]]);
+        // A uniform value is not a list, and the next patch's list is not
+        // this patch's.
+        assert!(patch_scalars(text, "fin").is_none());
+        assert!(patch_scalars(text, "wings").is_none());
+        assert!(patch_scalars(text, "body").is_none());
     }
 
     #[test]

@@ -43,6 +43,41 @@ pub struct RunOptions {
 }
 
 impl RunOptions {
+    /// The convergence test these options judge a steady run by.
+    pub fn criterion(&self) -> Criterion {
+        Criterion {
+            window: self.window,
+            tol: self.tol,
+        }
+    }
+
+    /// Checks the convergence test's window and tolerance.
+    ///
+    /// ```
+    /// use hugmb_cfd::RunOptions;
+    /// let o = RunOptions { window: 100, tol: 1e-3, ..RunOptions::default() };
+    /// assert!(o.validate().is_ok());
+    /// let bad = RunOptions { tol: 0.0, ..RunOptions::default() };
+    /// assert!(bad.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<(), CfdError> {
+        if !(2..=10_000).contains(&self.window) {
+            return Err(CfdError::invalid(
+                "window",
+                self.window,
+                "2 to 10000 iterations",
+            ));
+        }
+        if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1.0) {
+            return Err(CfdError::invalid(
+                "tol",
+                self.tol,
+                "greater than 0 and less than 1",
+            ));
+        }
+        Ok(())
+    }
+
     /// The options a run starting cold or warm is judged with: a warm start
     /// (a converged neighbour's fields) needs no more than one window before
     /// its window's test may stop it.
@@ -130,6 +165,54 @@ pub struct CaseResult {
     /// A transient run's simulated time, s; absent for a steady one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub simulated_s: Option<f64>,
+    /// The convergence test a steady run was judged by; absent in results
+    /// written before session 12, which were all judged by the runner's
+    /// default ([`Criterion::LEGACY`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub criterion: Option<Criterion>,
+}
+
+/// A steady run's convergence test: every load's range over the last
+/// `window` iterations within `tol` of its scale (the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Criterion {
+    /// Window, iterations.
+    pub window: usize,
+    /// Relative tolerance over the window.
+    pub tol: f64,
+}
+
+impl Criterion {
+    /// The test every result without a recorded criterion was judged by
+    /// (the runner's default through session 11: 0.5 % over 50 iterations).
+    pub const LEGACY: Criterion = Criterion {
+        window: 50,
+        tol: 0.005,
+    };
+
+    /// Whether passing this test implies passing `other` as well: a window
+    /// at least as long and a tolerance at least as tight.
+    pub fn implies(&self, other: &Criterion) -> bool {
+        self.window >= other.window && self.tol <= other.tol
+    }
+}
+
+impl CaseResult {
+    /// The convergence test this result was judged by (the legacy default
+    /// when none was recorded); None for a transient section.
+    pub fn judged_by(&self) -> Option<Criterion> {
+        if self.simulated_s.is_some() {
+            None
+        } else {
+            Some(self.criterion.unwrap_or(Criterion::LEGACY))
+        }
+    }
+
+    /// Whether this result already answers a run asked for `asked`: it was
+    /// judged by a test at least as strict (a transient result always).
+    pub fn meets(&self, asked: &Criterion) -> bool {
+        self.judged_by().is_none_or(|c| c.implies(asked))
+    }
 }
 
 /// OpenFOAM on this machine: where its applications are, and its version.
@@ -195,7 +278,19 @@ pub fn installation() -> Result<Installation, CfdError> {
 
 /// Runs one application in `case`, its output into `log.<app>`.
 pub(crate) fn step(case: &Path, app: &str, args: &[&str], np: u32) -> Result<(), CfdError> {
-    let log = case.join(format!("log.{app}"));
+    step_logged(case, app, args, np, app)
+}
+
+/// [`step`] with its log kept as `log.<log_name>` (a post-processing run of
+/// the solver must not overwrite the solver's own log).
+pub(crate) fn step_logged(
+    case: &Path,
+    app: &str,
+    args: &[&str],
+    np: u32,
+    log_name: &str,
+) -> Result<(), CfdError> {
+    let log = case.join(format!("log.{log_name}"));
     let file = std::fs::File::create(&log).map_err(|e| CfdError::io(&log, e))?;
     let err = file.try_clone().map_err(|e| CfdError::io(&log, e))?;
     let mut cmd = mpi_command(app, args, np);
@@ -546,6 +641,7 @@ pub fn run_case_with_progress(
     progress: &mut dyn FnMut(f64, f64),
 ) -> Result<CaseResult, CfdError> {
     let info = case_info(case)?;
+    opts.validate()?;
     installation()?;
     let opts = &opts.for_start(warm);
     let t0 = Instant::now();
@@ -683,12 +779,75 @@ pub fn run_case_with_progress(
         warm_start: warm,
         strouhal,
         simulated_s: info.section.then(|| hist.last().map_or(0.0, |s| s.iter)),
+        criterion: (!info.section).then(|| opts.criterion()),
     })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_result_meets_only_tests_no_stricter_than_its_own() {
+        let r: CaseResult = serde_json::from_str(include_str!(
+            "../../../designs/cfd/default-sweep-spalding-results/cases/aoa+0.0_ss+0.0_a+0.0_b+0.0_s+0.0_v0.500_coarse/result.json"
+        ))
+        .unwrap();
+        let legacy = RunOptions::default();
+        let strict = RunOptions {
+            window: 100,
+            tol: 1e-3,
+            ..legacy.clone()
+        };
+        let mut old = r.clone();
+        old.criterion = None;
+        // Written before the test was recorded: judged by the legacy default.
+        assert_eq!(old.judged_by(), Some(Criterion::LEGACY));
+        assert!(old.meets(&legacy.criterion()));
+        assert!(!old.meets(&strict.criterion()));
+        let mut new = r.clone();
+        new.criterion = Some(strict.criterion());
+        assert!(new.meets(&strict.criterion()) && new.meets(&legacy.criterion()));
+        // A longer window alone, or a tighter tolerance alone, is stricter.
+        for c in [
+            Criterion {
+                window: 200,
+                tol: 1e-3,
+            },
+            Criterion {
+                window: 100,
+                tol: 5e-4,
+            },
+        ] {
+            assert!(!new.meets(&c), "{c:?}");
+            assert!(c.implies(&strict.criterion()));
+        }
+        // A transient section is not judged by a window.
+        let mut section = r;
+        section.simulated_s = Some(10.0);
+        assert_eq!(section.judged_by(), None);
+        assert!(section.meets(&Criterion {
+            window: 10_000,
+            tol: 1e-9
+        }));
+        assert!(strict.validate().is_ok());
+        for bad in [
+            RunOptions {
+                window: 1,
+                ..legacy.clone()
+            },
+            RunOptions {
+                tol: f64::NAN,
+                ..legacy.clone()
+            },
+            RunOptions {
+                tol: 1.0,
+                ..legacy.clone()
+            },
+        ] {
+            assert!(bad.validate().is_err(), "{bad:?}");
+        }
+    }
 
     #[test]
     fn a_warm_start_is_judged_after_one_window() {

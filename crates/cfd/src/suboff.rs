@@ -36,7 +36,7 @@
 //! runner, at the level the user names, reading the STL this module writes.
 
 use crate::sweep::{self, CaseState};
-use crate::{Body, CaseSpec, CfdError, Freestream, Inflow, MeshLevel, RunOptions};
+use crate::{Body, CaseSpec, CfdError, Freestream, Inflow, MeshLevel, RunOptions, WallFunction};
 use hugmb_hydro::{Mesh, cosine_stations, revolution};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -227,6 +227,10 @@ pub struct Comparison {
     pub iterations: u64,
     /// Whether the force history converged.
     pub converged: bool,
+    /// The wall condition of nu_t (left out when nutk: the rows of sessions
+    /// 10-11).
+    #[serde(default, skip_serializing_if = "WallFunction::is_nutk")]
+    pub wall: WallFunction,
     /// Mean of the walls' y+.
     pub yplus_mean: f64,
     /// Largest y+.
@@ -281,6 +285,7 @@ impl Comparison {
             converged: case.converged,
             yplus_mean: case.yplus_mean,
             yplus_max: case.yplus_max,
+            wall: WallFunction::Nutk,
         })
     }
 }
@@ -298,6 +303,9 @@ pub struct ValidationOptions {
     pub speed_kn: Option<f64>,
     /// Only this free stream (None: all three, decaying, sustained and ambient).
     pub freestream: Option<Freestream>,
+    /// The wall condition of nu_t (the cases of sessions 10-11: nutk; the
+    /// glider's table is on Spalding's).
+    pub wall: WallFunction,
 }
 
 impl Default for ValidationOptions {
@@ -308,6 +316,7 @@ impl Default for ValidationOptions {
             max_iter: None,
             speed_kn: None,
             freestream: None,
+            wall: WallFunction::Nutk,
         }
     }
 }
@@ -365,6 +374,16 @@ pub fn points(opts: &ValidationOptions) -> Result<Vec<TankPoint>, CfdError> {
     }
 }
 
+/// A case's folder name in the validation's folder: `kn5.92-ambient`, with
+/// `-spalding` after it for Spalding's wall law.
+pub fn case_name(p: &TankPoint, freestream: Freestream, wall: WallFunction) -> String {
+    let base = format!("kn{:.2}-{}", p.speed_kn, freestream.name());
+    match wall {
+        WallFunction::Nutk => base,
+        w => format!("{base}-{}", w.name()),
+    }
+}
+
 /// The measured point whose speed is nearest `speed_kn`.
 pub fn nearest(speed_kn: f64) -> TankPoint {
     let off = |p: &TankPoint| (p.speed_kn - speed_kn).abs();
@@ -415,7 +434,7 @@ pub fn run(
         .iter()
         .flat_map(|p| streams.iter().map(move |f| (p, *f)));
     for (p, freestream) in cases {
-        let dir = out.join(format!("kn{:.2}-{}", p.speed_kn, freestream.name()));
+        let dir = out.join(case_name(p, freestream, opts.wall));
         let r = match sweep::state(&dir) {
             CaseState::Done(r) => *r,
             _ => {
@@ -435,7 +454,7 @@ pub fn run(
                         max_iter: opts.max_iter.unwrap_or(crate::case::DEFAULT_MAX_ITER),
                         np: opts.np,
                         freestream,
-                        wall: crate::WallFunction::Nutk,
+                        wall: opts.wall,
                     }
                     .write(&dir)?;
                 }
@@ -468,9 +487,23 @@ pub fn run(
             (a + along(pf), b + along(vf))
         });
         let share = (!tail.is_empty() && pr + vi != 0.0).then(|| vi / (pr + vi));
-        rows.push(Comparison::new(
-            *p, freestream, r.drag_N, share, &r, rho, nu, area,
-        )?);
+        rows.push(Comparison {
+            wall: opts.wall,
+            ..Comparison::new(*p, freestream, r.drag_N, share, &r, rho, nu, area)?
+        });
+    }
+    // The record keeps the rows of earlier runs in this folder that this
+    // one did not ask for (another free stream or wall condition), so it is
+    // the record of every case the folder holds.
+    if let Ok(old) = crate::run::read_json::<Validation>(&out.join(RESULT_FILE)) {
+        let key = |c: &Comparison| (c.speed_kn.to_bits(), c.freestream, c.wall);
+        let asked: Vec<_> = rows.iter().map(key).collect();
+        rows.extend(old.rows.into_iter().filter(|c| !asked.contains(&key(c))));
+        rows.sort_by(|a, b| {
+            (a.speed_kn, a.freestream as u8, a.wall as u8)
+                .partial_cmp(&(b.speed_kn, b.freestream as u8, b.wall as u8))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
     }
     let v = Validation {
         body: "DARPA SUBOFF bare hull (AFF-1, DTRC model 5470): Groves, Huang & Chang 1989, \
@@ -577,6 +610,7 @@ mod tests {
             warm_start: false,
             strouhal: None,
             simulated_s: None,
+            criterion: None,
         };
         let p = TOWING_TANK[0];
         let c = Comparison::new(

@@ -3,7 +3,12 @@
 //! `DIR/cases/`; resumable.
 //!
 //! * A finished case has `result.json`, written atomically (a temporary file
-//!   renamed), so nothing half-written counts; it is never recomputed.
+//!   renamed), so nothing half-written counts; it is never recomputed,
+//!   except that a sweep asked for a stricter convergence test than a
+//!   case's result was judged by (its recorded [`run::Criterion`]) continues
+//!   that case from its latest written iteration under the new test (or,
+//!   when its fields are gone, computes it again), and says so in the
+//!   summary (`tightened`).
 //! * An interrupted case restarts from its latest written iteration.
 //! * A failed case is recorded (`failure.txt`, with the step and OpenFOAM's
 //!   FATAL line) and the sweep goes on; a later sweep retries it only when
@@ -580,6 +585,9 @@ pub struct Summary {
     pub already_done: usize,
     /// Computed now.
     pub computed: usize,
+    /// Of those, finished before under a looser convergence test and
+    /// continued (or recomputed) under the one asked for.
+    pub tightened: usize,
     /// Failed (now or before).
     pub failed: usize,
     /// The failed cases' ids and reasons.
@@ -676,7 +684,13 @@ fn run_group(
     for p in group {
         let dir = case_dir(out, p);
         let id = p.id();
+        let mut before: Option<Box<CaseResult>> = None;
         match state(&dir) {
+            // Judged by a looser test than asked: continued from its latest
+            // fields (or, without them, computed again) under the new one.
+            CaseState::Done(r) if !r.meets(&opts.run.criterion()) => {
+                before = Some(r);
+            }
             CaseState::Done(_) => {
                 tally(&|s| s.already_done += 1);
                 progress(Event::Finished {
@@ -730,10 +744,19 @@ fn run_group(
             {
                 warm = warm_start(&dir, src, &spec)?;
             }
-            run::run_case(&dir, &opts.run, warm)
+            let mut r = run::run_case(&dir, &opts.run, warm)?;
+            if let Some(b) = before.as_ref().filter(|_| !fresh) {
+                // A continued run: its wall time is the whole case's.
+                r.wall_s += b.wall_s;
+                r.warm_start = b.warm_start;
+            }
+            Ok(r)
         })();
         match result {
             Ok(r) => {
+                if before.is_some() {
+                    tally(&|s| s.tightened += 1);
+                }
                 if let Err(e) = record_result(&dir, &r) {
                     let why = e.to_string();
                     tally(&|s| {

@@ -441,6 +441,7 @@ fn fake_result(x: f64, z: f64, m: f64) -> CaseResult {
         warm_start: false,
         strouhal: None,
         simulated_s: None,
+        criterion: None,
     }
 }
 

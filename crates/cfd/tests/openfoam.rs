@@ -102,6 +102,30 @@ fn resumed_sweep_finishes_without_recomputing() {
     }
     // Lift grows with the angle of attack (Z more negative).
     assert!(rows[0].Z_N > rows[2].Z_N, "{rows:?}");
+    // Asked for a stricter test than the cases were judged by (the default),
+    // the sweep continues each from its latest iteration (10 more to the
+    // new limit), records the new test, and a third sweep leaves them.
+    let strict = SweepOptions {
+        run: RunOptions {
+            window: 100,
+            tol: 1e-4,
+            max_iter: Some(30),
+            ..RunOptions::default()
+        },
+        ..opts
+    };
+    let t = sweep::run_sweep(out, &pts, &setup(), &strict, &quiet).unwrap();
+    assert_eq!((t.computed, t.tightened, t.failed), (3, 3, 0), "{t:?}");
+    for p in &pts {
+        let text =
+            std::fs::read_to_string(sweep::case_dir(out, p).join(sweep::RESULT_FILE)).unwrap();
+        let r: hugmb_cfd::CaseResult = serde_json::from_str(&text).unwrap();
+        assert_eq!(r.iterations, 30, "{} continued from 20", p.id());
+        assert_eq!(r.criterion, Some(strict.run.criterion()));
+        assert!(!r.converged);
+    }
+    let u = sweep::run_sweep(out, &pts, &setup(), &strict, &quiet).unwrap();
+    assert_eq!((u.already_done, u.computed), (3, 0), "{u:?}");
 }
 
 /// The 2D overset path end to end on the draft cylinder: mesh (blockMesh,
@@ -318,7 +342,7 @@ fn flat_plate_reproduces_its_recorded_friction() {
 /// 75.53 N) to 1 %.
 #[test]
 fn axisymmetric_suboff_reproduces_its_recorded_drag() {
-    use hugmb_cfd::axisym;
+    use hugmb_cfd::{axisym, suboff};
     if !openfoam() {
         return;
     }
@@ -329,4 +353,32 @@ fn axisymmetric_suboff_reproduces_its_recorded_drag() {
     assert!(r.y_plus_max < 2.0, "{r:?}");
     assert!((r.computed_n / 84.19 - 1.0).abs() < 0.01, "{r:?}");
     assert!((r.viscous_n / 75.53 - 1.0).abs() < 0.01, "{r:?}");
+    // Its wall profile integrates back to the friction the forces function
+    // object recorded: sum over bins of C_f q 2 pi r(xi) dx, r the hull's
+    // radius at the bin's centre (a balance of two independent routes:
+    // the face shear of wallShearStress against the forces' viscous part).
+    let case = dir.path().join("kn5.92-coarse");
+    let w = hugmb_cfd::wall::wall_profile(&case, 40).unwrap();
+    assert_eq!(w.kind, "wedge");
+    assert_eq!(w.bins.len(), 40, "every bin has faces");
+    assert!(w.bins.windows(2).all(|b| b[1].xi > b[0].xi));
+    assert!(
+        w.bins.iter().all(|b| b.c_f > 0.0 && b.y_plus < 2.0),
+        "{w:?}"
+    );
+    let q = 0.5 * suboff::RHO_FRESH_15C * w.speed_m_s * w.speed_m_s;
+    let dx = w.length_m / 40.0;
+    let friction: f64 = w
+        .bins
+        .iter()
+        .map(|b| b.c_f * q * std::f64::consts::TAU * suboff::radius(b.xi * w.length_m) * dx)
+        .sum();
+    assert!(
+        (friction / r.viscous_n - 1.0).abs() < 0.03,
+        "{friction} N from the profile against {} N",
+        r.viscous_n
+    );
+    // Asked again, the fields written the first time are read back.
+    let again = hugmb_cfd::wall::wall_profile(&case, 40).unwrap();
+    assert_eq!(again.bins, w.bins);
 }

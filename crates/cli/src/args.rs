@@ -865,6 +865,10 @@ pub enum CfdCommand {
     /// Draw a run 2D section's field (pressure coefficient or speed) as a colour map (SVG),
     /// sampled on a grid (CSV on request); the VTK it reads (foamToVTK) opens in ParaView.
     Field(CfdFieldArgs),
+    /// Where a finished steady case's friction acts along the hull: local C_f
+    /// and y+ in bins from the nose to the tail (OpenFOAM's wallShearStress on the latest time),
+    /// for one case or several side by side (a 3D case against the SUBOFF wedge, say).
+    Wall(CfdWallArgs),
 }
 
 /// `cfd suboff` arguments.
@@ -879,6 +883,10 @@ pub struct CfdSuboffArgs {
     /// Only this free stream (default: all three, decaying, sustained and ambient).
     #[arg(long, value_enum)]
     pub freestream: Option<FreestreamArg>,
+    /// The turbulent viscosity's wall condition (Spalding's cases are kept beside nutk's,
+    /// `kn5.92-ambient-spalding`, and the record holds both).
+    #[arg(long, value_enum, default_value = "nutk")]
+    pub wall_function: WallFunctionArg,
     /// MPI ranks (1: serial).
     #[arg(long, allow_hyphen_values = true, default_value = "1", value_parser = ranks)]
     pub np: u32,
@@ -887,7 +895,7 @@ pub struct CfdSuboffArgs {
     pub max_iter: Option<u32>,
     /// The hull on a 5 deg wedge about its axis with its wall resolved (y+ about 1, blockMesh,
     /// Menter's ambient free stream): the 3D pipeline's mesh and wall function taken out.
-    #[arg(long, conflicts_with_all = ["freestream", "np", "max_iter"])]
+    #[arg(long, conflicts_with_all = ["freestream", "np", "max_iter", "wall_function"])]
     pub axisymmetric: bool,
     /// The folder: the STL, one case per speed, suboff-validation.json (suboff-axisymmetric.json).
     #[arg(long, value_name = "DIR")]
@@ -975,6 +983,28 @@ pub struct CfdFieldArgs {
     /// The figure's title (default: the folder's name and the time).
     #[arg(long)]
     pub title: Option<String>,
+}
+
+/// `cfd wall` arguments.
+#[derive(Debug, Args)]
+pub struct CfdWallArgs {
+    /// Finished steady cases (`cfd case`/`sweep` folders, `cfd suboff` speeds, SUBOFF wedges).
+    #[arg(required = true, num_args = 1..)]
+    pub dir: Vec<PathBuf>,
+    /// Bins along the length.
+    #[arg(long, default_value = "20", allow_hyphen_values = true, value_parser = wall_bins)]
+    pub bins: usize,
+    /// Also write wall-profile.csv and wall-friction.svg (every case's C_f) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print JSON (a list of profiles) instead of tables.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Bins of a wall profile, 2..=200.
+pub fn wall_bins(s: &str) -> Result<usize, String> {
+    whole(s, 2, 200).map(|v| v as usize)
 }
 
 /// A cylinder Reynolds number, [50, 180].
@@ -1272,9 +1302,36 @@ pub struct CfdRunArgs {
     /// Iteration limit (default: the case's).
     #[arg(long, allow_hyphen_values = true, value_parser = iterations)]
     pub max_iter: Option<u32>,
+    /// The convergence test.
+    #[command(flatten)]
+    pub test: CfdConvergenceArgs,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// A steady run's convergence test (hugmb-cfd's runner).
+#[derive(Debug, Args)]
+pub struct CfdConvergenceArgs {
+    /// Convergence window, iterations: every load's range over the last WINDOW
+    /// iterations must be within TOL of its scale.
+    #[arg(long, allow_hyphen_values = true, default_value = "50", value_parser = window_iterations)]
+    pub window: usize,
+    /// Relative tolerance over the window (0.001 is the SUBOFF validation's; a
+    /// sweep asked for a stricter test than its finished cases were judged by
+    /// continues them).
+    #[arg(long, allow_hyphen_values = true, default_value = "0.005", value_parser = tolerance)]
+    pub tol: f64,
+}
+
+/// A convergence window, 2..=10000 iterations.
+pub fn window_iterations(s: &str) -> Result<usize, String> {
+    whole(s, 2, 10_000).map(|v| v as usize)
+}
+
+/// A relative tolerance in (0, 1).
+pub fn tolerance(s: &str) -> Result<f64, String> {
+    bounded(s, 0.0, 1.0, true, true, "")
 }
 
 /// `cfd sweep` arguments.
@@ -1297,6 +1354,9 @@ pub struct CfdSweepArgs {
     /// Retry cases that failed before.
     #[arg(long)]
     pub retry_failed: bool,
+    /// The convergence test.
+    #[command(flatten)]
+    pub test: CfdConvergenceArgs,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,

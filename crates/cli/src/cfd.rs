@@ -26,6 +26,8 @@ pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
             let opts = RunOptions {
                 np: a.np,
                 max_iter: a.max_iter,
+                window: a.test.window,
+                tol: a.test.tol,
                 ..RunOptions::default()
             };
             let bar = run_bar("ETA to the limit");
@@ -84,6 +86,8 @@ pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
                 jobs: a.jobs as usize,
                 run: RunOptions {
                     np: a.np,
+                    window: a.test.window,
+                    tol: a.test.tol,
                     ..RunOptions::default()
                 },
                 retry_failed: a.retry_failed,
@@ -118,10 +122,11 @@ pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
                 return print_json(&s);
             }
             outln!(
-                "{} cases: {} finished before, {} computed now, {} failed (sweep folder {})",
+                "{} cases: {} finished before, {} computed now ({} of them continued under the stricter test), {} failed (sweep folder {})",
                 s.cases,
                 s.already_done,
                 s.computed,
+                s.tightened,
                 s.failed,
                 a.out.display()
             );
@@ -142,6 +147,7 @@ pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
             Ok(())
         }
         CfdCommand::Field(a) => field(a),
+        CfdCommand::Wall(a) => wall(a),
         CfdCommand::Suboff(a) => suboff(a),
         CfdCommand::Plate(a) => plate(a),
         CfdCommand::Collect(a) => {
@@ -623,6 +629,7 @@ fn suboff(a: &crate::args::CfdSuboffArgs) -> Result<()> {
         max_iter: a.max_iter,
         speed_kn: a.speed_kn,
         freestream: a.freestream.map(|f| f.value()),
+        wall: a.wall_function.value(),
     };
     let bar = run_bar("ETA to the limit");
     let mut progress = |p: &sb::TankPoint, done: f64, total: f64| {
@@ -654,6 +661,7 @@ fn suboff(a: &crate::args::CfdSuboffArgs) -> Result<()> {
         &[
             "speed, kn",
             "free stream",
+            "wall",
             "Re",
             "measured, N",
             "computed, N",
@@ -673,6 +681,7 @@ fn suboff(a: &crate::args::CfdSuboffArgs) -> Result<()> {
         t.row([
             f(c.speed_kn, 2),
             c.freestream.name().into(),
+            c.wall.name().into(),
             format!("{:.3e}", c.reynolds),
             f(c.measured_n, 1),
             f(c.computed_n, 1),
@@ -1132,5 +1141,80 @@ fn field(a: &crate::args::CfdFieldArgs) -> Result<()> {
         out.display(),
         vtu.display()
     );
+    Ok(())
+}
+
+/// `cfd wall`: the wall profiles of finished cases, side by side.
+fn wall(a: &crate::args::CfdWallArgs) -> Result<()> {
+    use crate::plot::{self, Kind, Series};
+    let bar = run_bar("cases");
+    let mut profiles = Vec::new();
+    for (i, d) in a.dir.iter().enumerate() {
+        if let Some(b) = &bar {
+            b.set_position((1000 * i / a.dir.len()) as u64);
+            b.set_message(format!("{} (wallShearStress)", d.display()));
+        }
+        profiles.push(hugmb_cfd::wall::wall_profile(d, a.bins)?);
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    if let Some(out) = &a.out {
+        std::fs::create_dir_all(out).map_err(|e| CliError::write(out, e))?;
+        let mut t = Table::new("wall profiles", &["case", "xi", "c_f", "y_plus", "faces"]);
+        for p in &profiles {
+            for b in &p.bins {
+                t.row([
+                    p.case.clone(),
+                    format!("{:.4}", b.xi),
+                    format!("{:.6e}", b.c_f),
+                    format!("{:.2}", b.y_plus),
+                    b.faces.to_string(),
+                ]);
+            }
+        }
+        let csv = out.join("wall-profile.csv");
+        t.write_csv(&csv)?;
+        let series: Vec<Series> = profiles
+            .iter()
+            .map(|p| {
+                Series::new(
+                    &format!("{} ({}, Re {:.2e})", p.case, p.kind, p.reynolds),
+                    Kind::Line,
+                    p.bins.iter().map(|b| (b.xi, 1e3 * b.c_f)).collect(),
+                )
+            })
+            .collect();
+        let svg = out.join("wall-friction.svg");
+        plot::chart(
+            &svg,
+            "Local skin friction along the hull, nose to tail",
+            "distance from the nose / L",
+            "local C_f (x 1e-3)",
+            &series,
+            &[],
+        )?;
+    }
+    if a.json {
+        return print_json(&profiles);
+    }
+    for p in &profiles {
+        let mut t = Table::new(
+            &format!(
+                "{} ({}, U = {:.3} m/s, L = {:.3} m, Re = {:.3e}, iteration {}; bin means over the faces, C_f = 2 |tau_x| / U^2)",
+                p.case, p.kind, p.speed_m_s, p.length_m, p.reynolds, p.iteration
+            ),
+            &["xi / L", "C_f x 1e3", "y+", "faces"],
+        );
+        for b in &p.bins {
+            t.row([
+                f(b.xi, 3),
+                f(1e3 * b.c_f, 3),
+                f(b.y_plus, 1),
+                b.faces.to_string(),
+            ]);
+        }
+        out!("{}", t.render());
+    }
     Ok(())
 }
