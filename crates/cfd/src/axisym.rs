@@ -66,7 +66,7 @@ const TIP_GROWTH: f64 = 1.06;
 /// Points on each polyline edge of the hull.
 const EDGE_POINTS: usize = 150;
 /// Iteration limit, and the force window that must settle to `TOL`: 0.2 %
-/// over 200 iterations (the 3D runner's test is 0.5 % over 50; the
+/// over 200 iterations (the 3D runner's default is 0.1 % over 100; the
 /// stern's pressure drifts by about 0.1 % over hundreds of iterations).
 const MAX_ITER: u32 = 3000;
 const WINDOW: usize = 200;

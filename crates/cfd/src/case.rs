@@ -212,7 +212,13 @@ impl Freestream {
 /// laminar below y+ 11) and Spalding's single law of the wall (valid
 /// through the sublayer, buffer and log layers) part: its straight-running
 /// drag is 0.988 N with nutk and 1.179 N with Spalding's (docs/VALIDATION.md,
-/// session 10). On the SUBOFF hull at y+ 270 they agree within 1.2 %.
+/// session 10). On the SUBOFF hull at y+ 270 they agree within 1.2 % under
+/// the sustained free stream, but not under Menter's ambient one (medium
+/// mesh, 5.92 kn: 78.8 N with nutk, 88.4 N with Spalding's, 87.4 N
+/// measured): with little k at the nose, nutk's y+ (from k) falls into its
+/// laminar branch and the first fifth of the hull keeps a laminar-like
+/// friction, where Spalding's (u_tau from the velocity) is turbulent from
+/// the nose as the wall-resolved wedge is (`hugmb cfd wall`; session 12).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum WallFunction {

@@ -5,8 +5,9 @@
 //! writeNow` in the re-read controlDict). A failing step is reported with
 //! OpenFOAM's own FATAL line.
 //!
-//! Convergence: over the last `window` iterations every component of the
-//! total force and moment, and the drag, moves by less than `tol` of its
+//! Convergence: over the last `window` iterations (100 by default) every
+//! component of the total force and moment, and the drag, moves by less
+//! than `tol` (0.1 % by default) of its
 //! scale (its mean magnitude, but at least q A_ref for forces and q A_ref L
 //! for moments, so a component that is zero by symmetry does not demand an
 //! impossible relative accuracy), after at least `min_iter`
@@ -15,7 +16,17 @@
 //! session 10). The reported loads are the means over that window and the
 //! window's range is kept as the result's unsteadiness (`swing`). A case
 //! that reaches its iteration limit first is reported with `converged:
-//! false` and the same means and swing.
+//! false` and the same means and swing. The test a result was judged by is
+//! recorded in it ([`CaseResult::criterion`]).
+//!
+//! The default test was 0.5 % over 50 iterations through session 11
+//! ([`Criterion::LEGACY`]); it let slow drifts pass: the SUBOFF hull's fine
+//! case at 5.92 kn passed it at 103 iterations with 79.6 N and reached 81.0
+//! N (friction +5 %) once continued to its residuals' convergence, and the
+//! glider's beta = -30 deg case moved its side force by 3 % and yaw moment
+//! by 1.8 % over 150 more iterations (docs/VALIDATION.md, session 11). Since
+//! session 12 the default is 0.1 % over 100, the SUBOFF validation's since
+//! session 11, and the committed glider table was continued under it.
 
 use crate::case::{CaseInfo, INFO_FILE};
 use crate::error::CfdError;
@@ -98,8 +109,8 @@ impl Default for RunOptions {
         RunOptions {
             np: 1,
             max_iter: None,
-            window: 50,
-            tol: 0.005,
+            window: 100,
+            tol: 1e-3,
             min_iter: 100,
             poll: Duration::from_secs(2),
         }
@@ -793,12 +804,13 @@ mod tests {
             "../../../designs/cfd/default-sweep-spalding-results/cases/aoa+0.0_ss+0.0_a+0.0_b+0.0_s+0.0_v0.500_coarse/result.json"
         ))
         .unwrap();
-        let legacy = RunOptions::default();
-        let strict = RunOptions {
-            window: 100,
-            tol: 1e-3,
-            ..legacy.clone()
+        let legacy = RunOptions {
+            window: 50,
+            tol: 0.005,
+            ..RunOptions::default()
         };
+        let strict = RunOptions::default();
+        assert_eq!(legacy.criterion(), Criterion::LEGACY);
         let mut old = r.clone();
         old.criterion = None;
         // Written before the test was recorded: judged by the legacy default.

@@ -458,18 +458,13 @@ pub fn run(
                     }
                     .write(&dir)?;
                 }
-                // A tighter test than the glider's (0.5 % over 50): at Re
-                // 1.2e7 the hull's boundary layer keeps developing after
-                // that test passes (the fine ambient case at 5.92 kn: 79.6 N
-                // as the window's mean at 103 iterations, 81.0 N once the
-                // solver's residuals converged at 200; friction +5 %); the
-                // glider's straight case moved 0.01 % over the same 100
-                // iterations (docs/VALIDATION.md, session 11).
+                // The runner's default test (0.1 % over 100 since session
+                // 12; SUBOFF's own since session 11: at Re 1.2e7 the hull's
+                // boundary layer kept developing after the older 0.5 % over
+                // 50 had passed, see run.rs).
                 let run_opts = RunOptions {
                     np: opts.np,
                     max_iter: opts.max_iter,
-                    window: 100,
-                    tol: 1e-3,
                     ..RunOptions::default()
                 };
                 let r = crate::run::run_case_with_progress(&dir, &run_opts, false, &mut |d, t| {

@@ -54,6 +54,11 @@ pub struct WallProfile {
     pub case: String,
     /// `"3d"` or `"wedge"`.
     pub kind: String,
+    /// The wall treatment of nu_t: `"nutk"`, `"spalding"` or `"resolved"`
+    /// (a wedge's, y+ about 1).
+    pub wall: String,
+    /// The free stream's turbulence (`"decaying"`, `"sustained"`, `"ambient"`).
+    pub freestream: String,
     /// Free-stream speed, m/s.
     pub speed_m_s: f64,
     /// Body length, m.
@@ -71,6 +76,8 @@ pub struct WallProfile {
 /// What the profile needs from a case folder.
 struct Setup {
     kind: &'static str,
+    wall: &'static str,
+    freestream: &'static str,
     speed: f64,
     length: f64,
     nu: f64,
@@ -98,6 +105,8 @@ fn setup(case: &Path) -> Result<Setup, CfdError> {
         }
         return Ok(Setup {
             kind: "3d",
+            wall: info.wall.name(),
+            freestream: info.freestream.name(),
             speed: info.inflow.speed,
             length: info.length,
             nu: info.nu,
@@ -109,6 +118,9 @@ fn setup(case: &Path) -> Result<Setup, CfdError> {
         let a: axisym::AxiCase = run::read_json(&case.join(axisym::INFO_FILE))?;
         return Ok(Setup {
             kind: "wedge",
+            wall: "resolved",
+            // The wedge's free stream is Menter's ambient one (axisym.rs).
+            freestream: crate::Freestream::Ambient.name(),
             speed: a.speed(),
             length: suboff::LENGTH_M,
             nu: suboff::NU_FRESH_15C,
@@ -127,14 +139,30 @@ fn setup(case: &Path) -> Result<Setup, CfdError> {
 }
 
 /// The wall profile of a finished steady case in `bins` bins along the
-/// length (2 to 200). Runs OpenFOAM's wallShearStress and
-/// writeCellCentres on the latest time when their fields are not there
+/// length (2 to 200), over its wall patches or only those named in
+/// `patches` (the glider's `bow` and `body`, say, without the wings' and
+/// fin's leading edges in the same bins). Runs OpenFOAM's wallShearStress
+/// and writeCellCentres on the latest time when their fields are not there
 /// yet (their logs kept as `log.wallShearStress`, `log.writeCellCentres`).
-pub fn wall_profile(case: &Path, bins: usize) -> Result<WallProfile, CfdError> {
+pub fn wall_profile(
+    case: &Path,
+    bins: usize,
+    patches: Option<&[String]>,
+) -> Result<WallProfile, CfdError> {
     if !(2..=200).contains(&bins) {
         return Err(CfdError::invalid("bins", bins, "2 to 200"));
     }
-    let s = setup(case)?;
+    let mut s = setup(case)?;
+    if let Some(only) = patches {
+        if let Some(bad) = only.iter().find(|p| !s.patches.contains(p)) {
+            return Err(CfdError::invalid(
+                "patch",
+                bad,
+                &format!("one of the case's walls: {}", s.patches.join(", ")),
+            ));
+        }
+        s.patches.retain(|p| only.contains(p));
+    }
     let (iteration, t) = latest_time(case).ok_or_else(|| {
         CfdError::invalid(
             "case",
@@ -225,6 +253,8 @@ pub fn wall_profile(case: &Path, bins: usize) -> Result<WallProfile, CfdError> {
     Ok(WallProfile {
         case: case.display().to_string(),
         kind: s.kind.into(),
+        wall: s.wall.into(),
+        freestream: s.freestream.into(),
         speed_m_s: s.speed,
         length_m: s.length,
         reynolds: s.speed * s.length / s.nu,
@@ -251,9 +281,9 @@ mod tests {
     #[test]
     fn refuses_a_folder_that_is_no_case_and_bad_bins() {
         let d = tempfile::tempdir().unwrap();
-        let e = wall_profile(d.path(), 20).unwrap_err().to_string();
+        let e = wall_profile(d.path(), 20, None).unwrap_err().to_string();
         assert!(e.contains("hugmb-case.json"), "{e}");
-        let e = wall_profile(d.path(), 1).unwrap_err().to_string();
+        let e = wall_profile(d.path(), 1, None).unwrap_err().to_string();
         assert!(e.contains("bins") && e.contains("2 to 200"), "{e}");
     }
 }

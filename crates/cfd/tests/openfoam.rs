@@ -358,7 +358,7 @@ fn axisymmetric_suboff_reproduces_its_recorded_drag() {
     // radius at the bin's centre (a balance of two independent routes:
     // the face shear of wallShearStress against the forces' viscous part).
     let case = dir.path().join("kn5.92-coarse");
-    let w = hugmb_cfd::wall::wall_profile(&case, 40).unwrap();
+    let w = hugmb_cfd::wall::wall_profile(&case, 40, None).unwrap();
     assert_eq!(w.kind, "wedge");
     assert_eq!(w.bins.len(), 40, "every bin has faces");
     assert!(w.bins.windows(2).all(|b| b[1].xi > b[0].xi));
@@ -379,6 +379,8 @@ fn axisymmetric_suboff_reproduces_its_recorded_drag() {
         r.viscous_n
     );
     // Asked again, the fields written the first time are read back.
-    let again = hugmb_cfd::wall::wall_profile(&case, 40).unwrap();
+    let again = hugmb_cfd::wall::wall_profile(&case, 40, Some(&["hull".to_string()])).unwrap();
     assert_eq!(again.bins, w.bins);
+    let e = hugmb_cfd::wall::wall_profile(&case, 40, Some(&["fin".to_string()])).unwrap_err();
+    assert!(e.to_string().contains("hull"), "{e}");
 }

@@ -511,18 +511,24 @@ fn bounded(
         why: "",
     };
     let range = rule.range();
+    // "expected degrees in [-180, 180]", or "expected [50, 180]" unitless.
+    let expected = if unit.is_empty() {
+        range
+    } else {
+        format!("{unit} in {range}")
+    };
     let v: f64 = s
         .trim()
         .parse()
-        .map_err(|_| format!("'{s}' is not a number (expected {unit} in {range})"))?;
+        .map_err(|_| format!("'{s}' is not a number (expected {expected})"))?;
     if !v.is_finite() {
         return Err(format!(
-            "'{s}' is not a finite number (expected {unit} in {range})"
+            "'{s}' is not a finite number (expected {expected})"
         ));
     }
     if !rule.admits(v) {
         return Err(format!(
-            "{} is out of range (expected {unit} in {range})",
+            "{} is out of range (expected {expected})",
             hugmb_design::validate::fmt_value(v)
         ));
     }
@@ -994,6 +1000,9 @@ pub struct CfdWallArgs {
     /// Bins along the length.
     #[arg(long, default_value = "20", allow_hyphen_values = true, value_parser = wall_bins)]
     pub bins: usize,
+    /// Only these wall patches, comma-separated (the glider's: bow, body, wings, fin; SUBOFF's: hull).
+    #[arg(long, value_delimiter = ',')]
+    pub patches: Option<Vec<String>>,
     /// Also write wall-profile.csv and wall-friction.svg (every case's C_f) into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -1315,12 +1324,12 @@ pub struct CfdRunArgs {
 pub struct CfdConvergenceArgs {
     /// Convergence window, iterations: every load's range over the last WINDOW
     /// iterations must be within TOL of its scale.
-    #[arg(long, allow_hyphen_values = true, default_value = "50", value_parser = window_iterations)]
+    #[arg(long, allow_hyphen_values = true, default_value = "100", value_parser = window_iterations)]
     pub window: usize,
-    /// Relative tolerance over the window (0.001 is the SUBOFF validation's; a
-    /// sweep asked for a stricter test than its finished cases were judged by
+    /// Relative tolerance over the window (until session 11 the default was 0.5 % over 50
+    /// iterations; a sweep asked for a stricter test than its finished cases were judged by
     /// continues them).
-    #[arg(long, allow_hyphen_values = true, default_value = "0.005", value_parser = tolerance)]
+    #[arg(long, allow_hyphen_values = true, default_value = "0.001", value_parser = tolerance)]
     pub tol: f64,
 }
 

@@ -1154,7 +1154,11 @@ fn wall(a: &crate::args::CfdWallArgs) -> Result<()> {
             b.set_position((1000 * i / a.dir.len()) as u64);
             b.set_message(format!("{} (wallShearStress)", d.display()));
         }
-        profiles.push(hugmb_cfd::wall::wall_profile(d, a.bins)?);
+        profiles.push(hugmb_cfd::wall::wall_profile(
+            d,
+            a.bins,
+            a.patches.as_deref(),
+        )?);
     }
     if let Some(b) = bar {
         b.finish_and_clear();

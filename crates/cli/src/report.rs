@@ -730,6 +730,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
     hydro_tables.push(suboff_axisymmetric_table()?);
     hydro_tables.push(plate_table()?);
     hfigs.push(plate_figure(dir)?);
+    hfigs.push(suboff_wall_figure(dir)?);
     sections.push(Section {
         title: "Hydrodynamics and the bow's terms (Sect. 2.1, Fig 5)".into(),
         intro: "Loads from a model derived from the hull's geometry alone (slender-body and wing theory; no CFD, no fitted numbers): \
@@ -1422,6 +1423,7 @@ fn suboff_table() -> Result<Table> {
             "speed_kn",
             "Re",
             "freestream",
+            "wall",
             "measured_N",
             "computed_N",
             "error_pct",
@@ -1440,6 +1442,7 @@ fn suboff_table() -> Result<Table> {
                 f(c.speed_kn, 2),
                 format!("{:.2e}", c.reynolds),
                 c.freestream.name().to_string(),
+                c.wall.name().to_string(),
                 f(c.measured_n, 1),
                 f(c.computed_n, 1),
                 f(c.error_percent, 1),
@@ -1602,6 +1605,50 @@ fn plate_figure(dir: &Path) -> Result<(String, String)> {
          is transitional for most of the plate; Spalding's law stays 5-12 % under the local turbulent line (Schlichting's, \
          strictly for Re_x above 5e5) over the aft half at either y+, and its mean C_F within 4 % of Schoenherr's; \
          nutk's moves with the first cell's y+ (docs/VALIDATION.md, session 11)."
+            .into(),
+    ))
+}
+
+/// Where the 3D SUBOFF cases lose or gain friction (session 12): the local
+/// skin friction along the hull at 5.92 kn on the medium 3D mesh with
+/// either wall function and on the wall-resolved wedge, all with Menter's
+/// ambient free stream (the committed `hugmb cfd wall ... --json`).
+fn suboff_wall_figure(dir: &Path) -> Result<(String, String)> {
+    use crate::plot::{self, Kind, Series};
+    let profiles: Vec<hugmb_cfd::wall::WallProfile> = committed(
+        "designs/cfd/suboff/wall-profiles.json",
+        include_str!("../../../designs/cfd/suboff/wall-profiles.json"),
+    )?;
+    let series: Vec<Series> = profiles
+        .iter()
+        .map(|p| {
+            let label = match p.kind.as_str() {
+                "wedge" => "wedge, wall resolved (y+ about 1)".to_string(),
+                _ => format!("3D medium mesh, {} wall function", p.wall),
+            };
+            Series::new(
+                &label,
+                if p.kind == "wedge" {
+                    Kind::Dashed
+                } else {
+                    Kind::Line
+                },
+                p.bins.iter().map(|b| (b.xi, 1e3 * b.c_f)).collect(),
+            )
+        })
+        .collect();
+    let fig = "suboff_wall_friction.svg";
+    plot::chart(
+        &dir.join(fig),
+        "DARPA SUBOFF at 5.92 kn (Re 1.17e7): local skin friction along the hull",
+        "distance from the nose / L",
+        "local C_f (x 1e-3)",
+        &series,
+        &[],
+    )?;
+    Ok((
+        fig.into(),
+        "Where the 3D SUBOFF cases' friction goes (`hugmb cfd wall`, designs/cfd/suboff/wall-profiles.json;          docs/VALIDATION.md, session 12): with nutk's wall function and Menter's ambient free stream the first fifth of          the hull keeps a laminar-like boundary layer (nutk takes y+ from k, which is near zero there, and so gives the          laminar stress), 11.5 N less friction there than on the wedge; Spalding's law, which takes u_tau from the          velocity, is turbulent from the nose as the wedge is."
             .into(),
     ))
 }

@@ -1025,6 +1025,30 @@ fn cfd_case_and_bad_input() {
         &["cfd", "slurm", m.to_str().unwrap(), "--out", "x"],
         &["beta"],
     );
+    // The convergence test's window and tolerance, named with their ranges.
+    fails(
+        &[
+            "cfd",
+            "sweep",
+            m.to_str().unwrap(),
+            "--out",
+            "x",
+            "--tol",
+            "0",
+        ],
+        &["--tol", "(0, 1)"],
+    );
+    fails(
+        &["cfd", "run", "x", "--window", "1"],
+        &["--window", "2..=10000"],
+    );
+    fails(&["cfd", "run", "x", "--tol", "-0.1"], &["--tol", "(0, 1)"]);
+    // A wall profile of a folder that is no case names what it needs.
+    fails(
+        &["cfd", "wall", dir.path().to_str().unwrap()],
+        &["hugmb-case.json", "hugmb-axisym.json"],
+    );
+    fails(&["cfd", "wall", "x", "--bins", "1"], &["--bins", "2..=200"]);
     let stl = dir.path().join("open.stl");
     std::fs::write(
         &stl,
