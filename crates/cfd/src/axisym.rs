@@ -54,7 +54,7 @@ pub const RESULT_FILE: &str = "axisym-result.json";
 pub const SUMMARY_FILE: &str = "suboff-axisymmetric.json";
 
 /// The wedge's angle, deg.
-const WEDGE_DEG: f64 = 5.0;
+pub const WEDGE_DEG: f64 = 5.0;
 /// The far field's radius, m.
 const FAR_M: f64 = 5.0;
 /// Where the C-blocks meet the middle block, m from either end.

@@ -272,6 +272,143 @@ fn patch_list(field_text: &str, patch: &str, kind: &str, width: usize) -> Option
     (out.len() == n * width).then_some(out)
 }
 
+/// The text after an OpenFOAM file's `FoamFile { ... }` header (the whole
+/// text when it has none).
+fn after_header(text: &str) -> &str {
+    match text.find("FoamFile") {
+        Some(at) => text[at..]
+            .find('}')
+            .map_or(text, |close| &text[at + close + 1..]),
+        None => text,
+    }
+}
+
+/// A list's count and the text after its opening parenthesis: the first
+/// line of `text` that is a whole number, the `(` after it.
+fn list_start(text: &str) -> Option<(usize, &str)> {
+    let mut off = 0;
+    for line in text.split_inclusive('\n') {
+        let t = line.trim();
+        off += line.len();
+        if t.is_empty() || t.starts_with("//") {
+            continue;
+        }
+        let n: usize = t.parse().ok()?;
+        let rest = &text[off..];
+        let open = rest.find('(')?;
+        return Some((n, &rest[open + 1..]));
+    }
+    None
+}
+
+/// A mesh's `labelList` (`constant/polyMesh/owner`, `neighbour`), ASCII.
+pub fn label_list(text: &str) -> Option<Vec<usize>> {
+    let (n, rest) = list_start(after_header(text))?;
+    let v: Vec<usize> = rest
+        .split_whitespace()
+        .take_while(|w| *w != ")")
+        .take(n)
+        .map(|w| w.parse().ok())
+        .collect::<Option<_>>()?;
+    (v.len() == n).then_some(v)
+}
+
+/// A mesh's `vectorField` of points (`constant/polyMesh/points`), ASCII.
+pub fn point_list(text: &str) -> Option<Vec<[f64; 3]>> {
+    let (n, rest) = list_start(after_header(text))?;
+    let mut out = Vec::with_capacity(n);
+    for line in rest.lines() {
+        let t = line.trim();
+        if t.is_empty() {
+            continue;
+        }
+        if t == ")" || out.len() == n {
+            break;
+        }
+        let v = numbers(t);
+        if v.len() != 3 {
+            return None;
+        }
+        out.push([v[0], v[1], v[2]]);
+    }
+    (out.len() == n).then_some(out)
+}
+
+/// A mesh's `faceList` (`constant/polyMesh/faces`, ASCII, `4(a b c d)` a
+/// line): the faces' point labels, flat, and where each face starts in
+/// them (one more entry than faces).
+pub fn face_list(text: &str) -> Option<(Vec<usize>, Vec<usize>)> {
+    let (n, rest) = list_start(after_header(text))?;
+    let (mut labels, mut starts) = (Vec::new(), Vec::with_capacity(n + 1));
+    starts.push(0);
+    for line in rest.lines() {
+        let t = line.trim();
+        if t.is_empty() {
+            continue;
+        }
+        if t == ")" || starts.len() == n + 1 {
+            break;
+        }
+        let open = t.find('(')?;
+        let k: usize = t[..open].parse().ok()?;
+        let before = labels.len();
+        for w in t[open + 1..].trim_end_matches(')').split_whitespace() {
+            labels.push(w.parse().ok()?);
+        }
+        if labels.len() - before != k {
+            return None;
+        }
+        starts.push(labels.len());
+    }
+    (starts.len() == n + 1).then_some((labels, starts))
+}
+
+/// A mesh's patches from `constant/polyMesh/boundary`: (name, nFaces,
+/// startFace).
+pub fn boundary_patches(text: &str) -> Vec<(String, usize, usize)> {
+    let Some((_, rest)) = list_start(after_header(text)) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    let mut name: Option<String> = None;
+    let (mut n, mut start) = (None, None);
+    for line in rest.lines() {
+        let t = line.trim().trim_end_matches(';');
+        let mut w = t.split_whitespace();
+        match (w.next(), w.next()) {
+            (Some("{"), _) | (None, _) => {}
+            (Some("}"), _) => {
+                if let (Some(p), Some(n), Some(s)) = (name.take(), n.take(), start.take()) {
+                    out.push((p, n, s));
+                }
+            }
+            (Some("nFaces"), Some(v)) => n = v.parse().ok(),
+            (Some("startFace"), Some(v)) => start = v.parse().ok(),
+            (Some(word), None) if word != ")" && name.is_none() => name = Some(word.to_string()),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// A field's `internalField nonuniform List<scalar>` (one value a cell),
+/// ASCII; None when it is uniform or missing.
+pub fn internal_scalars(field_text: &str) -> Option<Vec<f64>> {
+    let at = field_text.find("internalField")?;
+    let rest = &field_text[at..];
+    let list = rest.find("List<scalar>")?;
+    let rest = &rest[list + "List<scalar>".len()..];
+    let open = rest.find('(')?;
+    let n: usize = rest[..open].trim().parse().ok()?;
+    let v: Vec<f64> = rest[open + 1..]
+        .split_whitespace()
+        .take_while(|w| *w != ")" && *w != ");")
+        .take(n)
+        .map(|w| w.parse().ok())
+        .collect::<Option<_>>()?;
+    (v.len() == n).then_some(v)
+}
+
 /// The cell count `checkMesh` printed.
 pub fn cells(check_mesh_log: &str) -> Option<u64> {
     check_mesh_log
@@ -360,6 +497,35 @@ mod tests {
         assert!(patch_scalars(text, "fin").is_none());
         assert!(patch_scalars(text, "wings").is_none());
         assert!(patch_scalars(text, "body").is_none());
+    }
+
+    #[test]
+    fn reads_a_mesh_owner_points_faces_boundary_and_a_cell_field() {
+        let head = "FoamFile\n{\n    class labelList;\n    note \"nCells:2\";\n}\n// * * //\n\n\n";
+        let owner = format!("{head}3\n(\n0\n1\n1\n)\n");
+        assert_eq!(label_list(&owner).unwrap(), vec![0, 1, 1]);
+        assert!(label_list(&owner.replace("3\n(", "4\n(")).is_none());
+        let points = format!("{head}2\n(\n(0 0 0)\n(1 -2.5 3e-3)\n)\n");
+        assert_eq!(
+            point_list(&points).unwrap(),
+            vec![[0.0; 3], [1.0, -2.5, 3e-3]]
+        );
+        let faces = format!("{head}2\n(\n4(0 1 2 3)\n3(3 2 4)\n)\n");
+        let (labels, starts) = face_list(&faces).unwrap();
+        assert_eq!(labels, vec![0, 1, 2, 3, 3, 2, 4]);
+        assert_eq!(starts, vec![0, 4, 7]);
+        assert!(face_list(&faces.replace("3(3 2 4)", "3(3 2)")).is_none());
+        let boundary = format!(
+            "{head}2\n(\n    inlet\n    {{\n        type patch;\n        nFaces 10;\n        startFace 100;\n    }}\n    \
+             hull\n    {{\n        type wall;\n        inGroups 1(wall);\n        nFaces 7;\n        startFace 110;\n    }}\n)\n"
+        );
+        assert_eq!(
+            boundary_patches(&boundary),
+            vec![("inlet".to_string(), 10, 100), ("hull".to_string(), 7, 110)]
+        );
+        let p = "FoamFile { }\ninternalField   nonuniform List<scalar> \n3\n(\n0.5\n-1\n2e-3\n)\n;\nboundaryField { }\n";
+        assert_eq!(internal_scalars(p).unwrap(), vec![0.5, -1.0, 2e-3]);
+        assert!(internal_scalars("internalField uniform 0;").is_none());
     }
 
     #[test]

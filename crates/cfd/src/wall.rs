@@ -1,28 +1,33 @@
-//! Where along the hull a finished steady case's friction acts: the local
-//! skin friction C_f = 2 |tau_x| / U^2 (tau kinematic, as simpleFoam
-//! writes it) on the walls, in bins of the distance from the nose along
-//! the axis, xi / L, with the walls' y+. (The wall pressure is not there:
-//! its zeroGradient wall condition writes no face values.)
+//! Where along the hull a finished steady case's friction and pressure
+//! act: in bins of the distance from the nose along the axis, xi / L, the
+//! area-weighted local skin friction C_f = 2 (-tau . d) / U^2 and pressure
+//! coefficient C_p = p / (U^2 / 2) (tau and p kinematic, as simpleFoam
+//! writes them; d the drag direction, so C_f < 0 where the flow reverses),
+//! the walls' y+, and each bin's friction and pressure drag in newtons
+//! (the whole body's: a wedge's scaled by 360 / its angle). The bins' sums
+//! are the forces function object's viscous and pressure drag, by another
+//! route (a test says so).
 //!
 //! It is the tool behind issue 10's question of where a 3D case loses
 //! friction against the same hull with its wall resolved on a wedge
-//! ([`crate::axisym`]): the two profiles side by side show which part of the
+//! ([`crate::axisym`]): the profiles side by side show which part of the
 //! length (the nose's accelerating boundary layer, the parallel middle
 //! body, the stern) carries the difference. Beyond the paper.
 //!
-//! How: OpenFOAM's own function objects on the latest written time
-//! (`simpleFoam -postProcess -func wallShearStress` with the case's
-//! turbulence model, `postProcess -func writeCellCentres`), their boundary
-//! lists read back for every wall patch. A bin's value is the plain mean
-//! over its faces (not area-weighted: the local coefficients are intensive;
-//! a bin of the 3D mesh holds hundreds of faces, of the wedge about ten).
-//! The axis is body x: a 3D case's nose is its largest x (the body moves
-//! towards +x), a wedge's its smallest (its stream runs along +x).
+//! How: OpenFOAM's wallShearStress function object on the latest written
+//! time (`simpleFoam -postProcess -func wallShearStress`, the case's
+//! turbulence model; its log `log.wallShearStress`), its boundary list read
+//! back for every wall patch; the wall faces' area vectors and centres from
+//! the mesh (`constant/polyMesh`: points, faces, owner, boundary; a face's
+//! area vector is the sum of the triangles from its points' mean to its
+//! edges); the wall pressure from the owner cell (the walls' p is
+//! zeroGradient). The axis is body x: a 3D case's nose is its largest x
+//! (the body moves towards +x), a wedge's its smallest (its stream runs
+//! along +x). ASCII cases only (the project writes them so).
 //!
-//! Assumptions: the flow is along the axis (tau_x is the friction's drag
-//! component; at an incidence of a few degrees cos(aoa) ~ 1); the body is
-//! the case's walls, whole (every wall patch of a 3D case, `hull` of a
-//! wedge). A rotating-frame case (SRFSimpleFoam) is not supported.
+//! Assumptions: the body is the case's walls, whole (every wall patch of a
+//! 3D case, or those asked for; `hull` of a wedge). A rotating-frame case
+//! (SRFSimpleFoam) is not supported.
 
 use crate::axisym;
 use crate::case::{CaseInfo, INFO_FILE};
@@ -39,11 +44,19 @@ use std::path::Path;
 pub struct WallBin {
     /// The bin's centre, distance from the nose over the length.
     pub xi: f64,
-    /// Mean local skin friction coefficient 2 |tau_x| / U^2.
+    /// Area-weighted local skin friction coefficient 2 (-tau . d) / U^2.
     pub c_f: f64,
-    /// Mean y+ of the wall's first cells.
+    /// Area-weighted pressure coefficient p / (U^2 / 2).
+    pub c_p: f64,
+    /// Area-weighted y+ of the wall's first cells.
     pub y_plus: f64,
-    /// Wall faces in the bin.
+    /// The bin's friction drag, N (whole body).
+    pub friction_n: f64,
+    /// The bin's pressure drag, N (whole body).
+    pub pressure_n: f64,
+    /// Wetted area in the bin, m^2 (whole body).
+    pub area_m2: f64,
+    /// Wall faces in the bin (of the mesh).
     pub faces: usize,
 }
 
@@ -69,6 +82,10 @@ pub struct WallProfile {
     pub iteration: f64,
     /// The wall patches read.
     pub patches: Vec<String>,
+    /// Friction drag of those walls, N (the bins' sum).
+    pub friction_n: f64,
+    /// Pressure drag of those walls, N (the bins' sum).
+    pub pressure_n: f64,
     /// The bins, nose to tail.
     pub bins: Vec<WallBin>,
 }
@@ -84,6 +101,11 @@ struct Setup {
     patches: Vec<String>,
     /// +1: nose at the largest x; -1: nose at the smallest.
     nose_sign: f64,
+    rho: f64,
+    /// The drag direction (the water's velocity relative to the body).
+    drag_dir: [f64; 3],
+    /// The whole body over the mesh's part of it (a wedge's 360 / angle).
+    whole: f64,
 }
 
 fn setup(case: &Path) -> Result<Setup, CfdError> {
@@ -112,6 +134,9 @@ fn setup(case: &Path) -> Result<Setup, CfdError> {
             nu: info.nu,
             patches: info.parts.clone(),
             nose_sign: 1.0,
+            rho: info.rho,
+            drag_dir: info.inflow.drag_direction(),
+            whole: 1.0,
         });
     }
     if case.join(axisym::INFO_FILE).exists() {
@@ -126,6 +151,9 @@ fn setup(case: &Path) -> Result<Setup, CfdError> {
             nu: suboff::NU_FRESH_15C,
             patches: vec!["hull".into()],
             nose_sign: -1.0,
+            rho: suboff::RHO_FRESH_15C,
+            drag_dir: [1.0, 0.0, 0.0],
+            whole: 360.0 / axisym::WEDGE_DEG,
         });
     }
     Err(CfdError::invalid(
@@ -142,8 +170,7 @@ fn setup(case: &Path) -> Result<Setup, CfdError> {
 /// length (2 to 200), over its wall patches or only those named in
 /// `patches` (the glider's `bow` and `body`, say, without the wings' and
 /// fin's leading edges in the same bins). Runs OpenFOAM's wallShearStress
-/// and writeCellCentres on the latest time when their fields are not there
-/// yet (their logs kept as `log.wallShearStress`, `log.writeCellCentres`).
+/// on the latest time when its field is not there yet.
 pub fn wall_profile(
     case: &Path,
     bins: usize,
@@ -178,76 +205,130 @@ pub fn wall_profile(
     if !t.join("wallShearStress").exists() {
         post(case, "simpleFoam", "wallShearStress", &time)?;
     }
-    if !t.join("C").exists() {
-        post(case, "postProcess", "writeCellCentres", &time)?;
-    }
-    let read = |name: &str| -> Result<String, CfdError> {
-        let p = t.join(name);
-        std::fs::read_to_string(&p).map_err(|e| CfdError::io(&p, e))
+    let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| CfdError::io(p, e));
+    let bad = |p: &Path, what: &str| CfdError::Parse {
+        path: p.to_path_buf(),
+        what: what.into(),
     };
-    let (c_text, tau_text, y_text) = (read("C")?, read("wallShearStress")?, read("yPlus").ok());
-    let missing = |field: &str, patch: &str| CfdError::Parse {
-        path: t.join(field),
-        what: format!("no list of values on the patch {patch}"),
-    };
-    // (x, C_f, y+) of every wall face.
-    let mut faces: Vec<[f64; 3]> = Vec::new();
+    let mesh = case.join("constant/polyMesh");
+    let (pts_path, faces_path, owner_path, bnd_path) = (
+        mesh.join("points"),
+        mesh.join("faces"),
+        mesh.join("owner"),
+        mesh.join("boundary"),
+    );
+    let points =
+        parse::point_list(&read(&pts_path)?).ok_or_else(|| bad(&pts_path, "no ASCII points"))?;
+    let (labels, starts) =
+        parse::face_list(&read(&faces_path)?).ok_or_else(|| bad(&faces_path, "no ASCII faces"))?;
+    let owner =
+        parse::label_list(&read(&owner_path)?).ok_or_else(|| bad(&owner_path, "no ASCII owner"))?;
+    let boundary = parse::boundary_patches(&read(&bnd_path)?);
+    let (tau_path, p_path, y_path) = (t.join("wallShearStress"), t.join("p"), t.join("yPlus"));
+    let tau_text = read(&tau_path)?;
+    let p_cells = parse::internal_scalars(&read(&p_path)?)
+        .ok_or_else(|| bad(&p_path, "no ASCII cell values"))?;
+    let y_text = read(&y_path).ok();
     let q = 0.5 * s.speed * s.speed;
+    let d = s.drag_dir;
+    let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    // (x of the face centre, |S|, friction and pressure drag per rho, y+, p).
+    let mut faces: Vec<[f64; 6]> = Vec::new();
     for patch in &s.patches {
-        let c = parse::patch_vectors(&c_text, patch).ok_or_else(|| missing("C", patch))?;
-        let tau = parse::patch_vectors(&tau_text, patch)
-            .ok_or_else(|| missing("wallShearStress", patch))?;
+        let &(_, n, start) = boundary
+            .iter()
+            .find(|b| &b.0 == patch)
+            .ok_or_else(|| bad(&bnd_path, &format!("no patch {patch}")))?;
+        let tau = parse::patch_vectors(&tau_text, patch).ok_or_else(|| {
+            bad(
+                &tau_path,
+                &format!("no list of values on the patch {patch}"),
+            )
+        })?;
         let y = y_text
             .as_deref()
             .and_then(|y| parse::patch_scalars(y, patch))
-            .filter(|y| y.len() == c.len())
-            .unwrap_or_else(|| vec![f64::NAN; c.len()]);
-        if tau.len() != c.len() {
-            return Err(CfdError::Parse {
-                path: t.clone(),
-                what: format!(
-                    "the patch {patch} has {} face centres and {} shear values",
-                    c.len(),
+            .filter(|y| y.len() == n)
+            .unwrap_or_else(|| vec![f64::NAN; n]);
+        if tau.len() != n || start + n >= starts.len() || start + n > owner.len() {
+            return Err(bad(
+                &tau_path,
+                &format!(
+                    "the patch {patch} has {n} faces in the mesh and {} shear values",
                     tau.len()
                 ),
-            });
+            ));
         }
-        for i in 0..c.len() {
-            faces.push([c[i][0], tau[i][0].abs() / q, y[i]]);
+        for (i, f) in (start..start + n).enumerate() {
+            let ids = &labels[starts[f]..starts[f + 1]];
+            let at = |k: usize| points.get(k).copied().unwrap_or([f64::NAN; 3]);
+            let m = ids.len().max(1) as f64;
+            let c: [f64; 3] =
+                core::array::from_fn(|j| ids.iter().map(|&k| at(k)[j]).sum::<f64>() / m);
+            let mut area = [0.0; 3];
+            for (a, b) in ids.iter().zip(ids.iter().cycle().skip(1)) {
+                let (pa, pb) = (at(*a), at(*b));
+                let (u, v) = (
+                    [pa[0] - c[0], pa[1] - c[1], pa[2] - c[2]],
+                    [pb[0] - c[0], pb[1] - c[1], pb[2] - c[2]],
+                );
+                area[0] += 0.5 * (u[1] * v[2] - u[2] * v[1]);
+                area[1] += 0.5 * (u[2] * v[0] - u[0] * v[2]);
+                area[2] += 0.5 * (u[0] * v[1] - u[1] * v[0]);
+            }
+            let mag = dot(&area, &area).sqrt();
+            let p = p_cells.get(owner[f]).copied().unwrap_or(f64::NAN);
+            // The wall's stress on the water is tau; the water's on the wall
+            // -tau. The pressure pushes along the area vector (out of the
+            // water, into the body).
+            let friction = -dot(&tau[i], &d) * mag;
+            let pressure = p * dot(&area, &d);
+            faces.push([c[0], mag, friction, pressure, y[i], p]);
         }
     }
-    if faces.is_empty() {
-        return Err(CfdError::Parse {
-            path: t.clone(),
-            what: "no wall faces".into(),
-        });
+    if faces.is_empty()
+        || faces
+            .iter()
+            .any(|f| ![f[0], f[1], f[2], f[3], f[5]].iter().all(|v| v.is_finite()))
+    {
+        return Err(bad(
+            &t,
+            "no wall faces, or faces with no finite area, shear or pressure",
+        ));
     }
     let nose = if s.nose_sign > 0.0 {
         faces.iter().map(|f| f[0]).fold(f64::NEG_INFINITY, f64::max)
     } else {
         faces.iter().map(|f| f[0]).fold(f64::INFINITY, f64::min)
     };
-    let mut sums = vec![([0.0f64; 2], 0usize); bins];
+    // Per bin: area, friction and pressure drag (per rho), area times y+,
+    // area times p (kinematic); faces.
+    let mut sums = vec![([0.0f64; 5], 0usize); bins];
     for f in &faces {
         let xi = s.nose_sign * (nose - f[0]) / s.length;
         let i = ((xi * bins as f64).floor().max(0.0) as usize).min(bins - 1);
         let b = &mut sums[i];
         b.0[0] += f[1];
         b.0[1] += f[2];
+        b.0[2] += f[3];
+        b.0[3] += f[1] * f[4];
+        b.0[4] += f[1] * f[5];
         b.1 += 1;
     }
-    let bins_out = sums
+    let k = s.rho * s.whole;
+    let bins_out: Vec<WallBin> = sums
         .iter()
         .enumerate()
-        .filter(|(_, b)| b.1 > 0)
-        .map(|(i, (v, n))| {
-            let n_f = *n as f64;
-            WallBin {
-                xi: (i as f64 + 0.5) / bins as f64,
-                c_f: v[0] / n_f,
-                y_plus: v[1] / n_f,
-                faces: *n,
-            }
+        .filter(|(_, b)| b.1 > 0 && b.0[0] > 0.0)
+        .map(|(i, (v, n))| WallBin {
+            xi: (i as f64 + 0.5) / bins as f64,
+            c_f: v[1] / v[0] / q,
+            c_p: v[4] / v[0] / q,
+            y_plus: v[3] / v[0],
+            friction_n: k * v[1],
+            pressure_n: k * v[2],
+            area_m2: s.whole * v[0],
+            faces: *n,
         })
         .collect();
     Ok(WallProfile {
@@ -260,6 +341,8 @@ pub fn wall_profile(
         reynolds: s.speed * s.length / s.nu,
         iteration,
         patches: s.patches,
+        friction_n: bins_out.iter().map(|b| b.friction_n).sum(),
+        pressure_n: bins_out.iter().map(|b| b.pressure_n).sum(),
         bins: bins_out,
     })
 }

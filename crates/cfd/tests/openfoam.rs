@@ -353,31 +353,39 @@ fn axisymmetric_suboff_reproduces_its_recorded_drag() {
     assert!(r.y_plus_max < 2.0, "{r:?}");
     assert!((r.computed_n / 84.19 - 1.0).abs() < 0.01, "{r:?}");
     assert!((r.viscous_n / 75.53 - 1.0).abs() < 0.01, "{r:?}");
-    // Its wall profile integrates back to the friction the forces function
-    // object recorded: sum over bins of C_f q 2 pi r(xi) dx, r the hull's
-    // radius at the bin's centre (a balance of two independent routes:
-    // the face shear of wallShearStress against the forces' viscous part).
+    // Its wall profile sums to the forces function object's pressure and
+    // viscous drag at the same (latest) iteration, whole body (x 72): two
+    // routes, the faces' shear and pressure with the mesh's area vectors
+    // against OpenFOAM's own integration.
     let case = dir.path().join("kn5.92-coarse");
     let w = hugmb_cfd::wall::wall_profile(&case, 40, None).unwrap();
-    assert_eq!(w.kind, "wedge");
+    assert_eq!((w.kind.as_str(), w.wall.as_str()), ("wedge", "resolved"));
     assert_eq!(w.bins.len(), 40, "every bin has faces");
     assert!(w.bins.windows(2).all(|b| b[1].xi > b[0].xi));
+    assert!(w.bins.iter().all(|b| b.y_plus < 2.0), "{w:?}");
+    let split = hugmb_cfd::parse::force_split(&case, "forces").unwrap();
+    let last = split.iter().rfind(|s| s.0 == w.iteration).unwrap();
+    let whole = 360.0 / axisym::WEDGE_DEG;
+    let (pressure, viscous) = (whole * last.1[0], whole * last.2[0]);
     assert!(
-        w.bins.iter().all(|b| b.c_f > 0.0 && b.y_plus < 2.0),
-        "{w:?}"
+        (w.friction_n / viscous - 1.0).abs() < 1e-3,
+        "{} N from the faces against {viscous} N",
+        w.friction_n
     );
-    let q = 0.5 * suboff::RHO_FRESH_15C * w.speed_m_s * w.speed_m_s;
-    let dx = w.length_m / 40.0;
-    let friction: f64 = w
-        .bins
-        .iter()
-        .map(|b| b.c_f * q * std::f64::consts::TAU * suboff::radius(b.xi * w.length_m) * dx)
-        .sum();
     assert!(
-        (friction / r.viscous_n - 1.0).abs() < 0.03,
-        "{friction} N from the profile against {} N",
-        r.viscous_n
+        (w.pressure_n - pressure).abs() < 1e-3 * (pressure.abs() + viscous),
+        "{} N from the faces against {pressure} N",
+        w.pressure_n
     );
+    // The wetted area is the hull's (within 1 %) and the friction positive
+    // nearly everywhere.
+    let area: f64 = w.bins.iter().map(|b| b.area_m2).sum();
+    let (wetted, _) = suboff::area_and_volume(4000);
+    assert!(
+        (area / wetted - 1.0).abs() < 0.01,
+        "{area} m^2 against {wetted}"
+    );
+    assert!(w.bins.iter().filter(|b| b.c_f <= 0.0).count() <= 2, "{w:?}");
     // Asked again, the fields written the first time are read back.
     let again = hugmb_cfd::wall::wall_profile(&case, 40, Some(&["hull".to_string()])).unwrap();
     assert_eq!(again.bins, w.bins);

@@ -1172,7 +1172,11 @@ fn wall(a: &crate::args::CfdWallArgs) -> Result<()> {
                     p.case.clone(),
                     format!("{:.4}", b.xi),
                     format!("{:.6e}", b.c_f),
+                    format!("{:.5}", b.c_p),
                     format!("{:.2}", b.y_plus),
+                    format!("{:.6e}", b.friction_n),
+                    format!("{:.6e}", b.pressure_n),
+                    format!("{:.6e}", b.area_m2),
                     b.faces.to_string(),
                 ]);
             }
@@ -1205,16 +1209,37 @@ fn wall(a: &crate::args::CfdWallArgs) -> Result<()> {
     for p in &profiles {
         let mut t = Table::new(
             &format!(
-                "{} ({}, U = {:.3} m/s, L = {:.3} m, Re = {:.3e}, iteration {}; bin means over the faces, C_f = 2 |tau_x| / U^2)",
-                p.case, p.kind, p.speed_m_s, p.length_m, p.reynolds, p.iteration
+                "{} ({}, {} wall, {} free stream; U = {:.3} m/s, L = {:.3} m, Re = {:.3e}, iteration {}): friction {:.4} N, pressure {:.4} N \
+                 (area-weighted bin means; C_f = 2 (-tau . d) / U^2, C_p = p / (U^2 / 2))",
+                p.case,
+                p.kind,
+                p.wall,
+                p.freestream,
+                p.speed_m_s,
+                p.length_m,
+                p.reynolds,
+                p.iteration,
+                p.friction_n,
+                p.pressure_n
             ),
-            &["xi / L", "C_f x 1e3", "y+", "faces"],
+            &[
+                "xi / L",
+                "C_f x 1e3",
+                "C_p",
+                "y+",
+                "friction, N",
+                "pressure, N",
+                "faces",
+            ],
         );
         for b in &p.bins {
             t.row([
                 f(b.xi, 3),
                 f(1e3 * b.c_f, 3),
+                f(b.c_p, 3),
                 f(b.y_plus, 1),
+                f(b.friction_n, 4),
+                f(b.pressure_n, 4),
                 b.faces.to_string(),
             ]);
         }
