@@ -1648,7 +1648,12 @@ fn suboff_wall_figure(dir: &Path) -> Result<(String, String)> {
     )?;
     Ok((
         fig.into(),
-        "Where the 3D SUBOFF cases' friction goes (`hugmb cfd wall`, designs/cfd/suboff/wall-profiles.json;          docs/VALIDATION.md, session 12): with nutk's wall function and Menter's ambient free stream the first fifth of          the hull keeps a laminar-like boundary layer (nutk takes y+ from k, which is near zero there, and so gives the          laminar stress), 11.5 N less friction there than on the wedge; Spalding's law, which takes u_tau from the          velocity, is turbulent from the nose as the wedge is."
+        "Where the 3D SUBOFF cases' friction goes (`hugmb cfd wall`, designs/cfd/suboff/wall-profiles.json; \
+         docs/VALIDATION.md, session 12): with nutk's wall function and Menter's ambient free stream the first fifth of \
+         the hull keeps a laminar-like boundary layer (nutk takes y+ from k, which is near zero there, and so gives the \
+         laminar stress), 11.5 N less friction there than on the wedge; Spalding's law, which takes u_tau from the \
+         velocity, is turbulent from the nose as the wedge is, and 6.5 % under the wedge's friction over the rest. \
+         Its pressure drag is 2.3 times the wedge's: the 3D mesh's remaining error."
             .into(),
     ))
 }
