@@ -1013,9 +1013,13 @@ pub fn symmetrize(rows: &mut [CollectedRow]) -> (f64, f64) {
 /// The mirror image of each row that has none: the hull is symmetric about
 /// its x-z plane, so the flow about the bow at (alpha, -beta), sideslip
 /// -b and yaw rate -r is the mirror of the computed one, with equal X, Z, M
-/// and drag and opposite Y, K, N. It completes a grid whose mirror poses
-/// the mechanism cannot reach (beta = +30 deg is out of its reach, -30 deg
-/// is not) and that a table needs whole. Returns how many were added.
+/// and drag and opposite Y, K, N. It completes a grid that a table needs
+/// whole. A mirrored row carries its original's share of the mesh's own
+/// asymmetry, which only a computed partner lets `symmetrize` remove: the
+/// committed table computes its beta = +30 deg rows (outside the safe drive
+/// box, but a pose the linkage assembles; designs/cfd/beta30-mirror-sweep.toml)
+/// rather than mirroring the -30 deg ones, which moved the -30 deg turn by
+/// 8 % (docs/VALIDATION.md, session 12). Returns how many were added.
 pub fn mirror_missing(rows: &mut Vec<CollectedRow>) -> usize {
     let mut added: Vec<CollectedRow> = Vec::new();
     for r in rows.iter() {
