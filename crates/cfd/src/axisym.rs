@@ -528,18 +528,16 @@ pub fn run(
         .iter()
         .map(|p| AxiCase::new(p.speed_kn, mesh, 1.0))
         .collect::<Result<Vec<_>, _>>()?;
-    steady::claim_out(out, INFO_FILE, SUMMARY_FILE)?;
-    let mut rows = Vec::new();
-    for (i, c) in cases.iter().enumerate() {
-        progress(i, cases.len(), c);
-        let dir = out.join(c.name());
-        if !dir.join(INFO_FILE).exists() {
-            c.write(&dir)?;
-        }
-        rows.push(run_case(&dir)?);
-        sweep::write_json_atomic(&out.join(SUMMARY_FILE), &rows)?;
-    }
-    Ok(rows)
+    steady::run_study(
+        out,
+        INFO_FILE,
+        SUMMARY_FILE,
+        &cases,
+        AxiCase::name,
+        AxiCase::write,
+        run_case,
+        progress,
+    )
 }
 
 #[cfg(test)]

@@ -562,18 +562,16 @@ pub fn run_study(
     cases: &[PlateCase],
     progress: &mut dyn FnMut(usize, usize, &PlateCase),
 ) -> Result<Vec<PlateResult>, CfdError> {
-    steady::claim_out(out, INFO_FILE, SUMMARY_FILE)?;
-    let mut results = Vec::new();
-    for (i, c) in cases.iter().enumerate() {
-        progress(i, cases.len(), c);
-        let dir = out.join(c.name());
-        if !dir.join(INFO_FILE).exists() {
-            c.write(&dir)?;
-        }
-        results.push(run_case(&dir)?);
-        sweep::write_json_atomic(&out.join(SUMMARY_FILE), &results)?;
-    }
-    Ok(results)
+    steady::run_study(
+        out,
+        INFO_FILE,
+        SUMMARY_FILE,
+        cases,
+        PlateCase::name,
+        PlateCase::write,
+        run_case,
+        progress,
+    )
 }
 
 #[cfg(test)]

@@ -182,6 +182,37 @@ pub(crate) fn claim_out(out: &Path, info_file: &str, summary: &str) -> Result<()
     std::fs::create_dir_all(out).map_err(|e| CfdError::io(out, e))
 }
 
+/// A study of steady cases under `out`, resumably: claims the folder
+/// ([`claim_out`]), then per case calls `progress(index, total, case)`,
+/// writes it into `out/<name>` unless it is there already, runs it (a
+/// finished case is read back by `run`) and rewrites the summary after
+/// each, so an interrupted study keeps what it finished. The plate and the
+/// SUBOFF wedge run so.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn run_study<C, R: serde::Serialize>(
+    out: &Path,
+    info_file: &str,
+    summary: &str,
+    cases: &[C],
+    name: impl Fn(&C) -> String,
+    write: impl Fn(&C, &Path) -> Result<(), CfdError>,
+    run: impl Fn(&Path) -> Result<R, CfdError>,
+    progress: &mut dyn FnMut(usize, usize, &C),
+) -> Result<Vec<R>, CfdError> {
+    claim_out(out, info_file, summary)?;
+    let mut results = Vec::new();
+    for (i, c) in cases.iter().enumerate() {
+        progress(i, cases.len(), c);
+        let dir = out.join(name(c));
+        if !dir.join(info_file).exists() {
+            write(c, &dir)?;
+        }
+        results.push(run(&dir)?);
+        crate::sweep::write_json_atomic(&out.join(summary), &results)?;
+    }
+    Ok(results)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
