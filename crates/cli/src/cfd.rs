@@ -650,7 +650,7 @@ fn suboff(a: &crate::args::CfdSuboffArgs) -> Result<()> {
     if a.json {
         return print_json(&v);
     }
-    let mut t = Table::new(
+    let t = suboff_table(
         &format!(
             "DARPA SUBOFF bare hull, {} mesh, against Liu & Huang's towing tank (wetted area {:.3} m^2, water {} kg/m^3, {:.4e} m^2/s)",
             v.mesh.name(),
@@ -658,49 +658,8 @@ fn suboff(a: &crate::args::CfdSuboffArgs) -> Result<()> {
             v.water.rho_kg_m3,
             v.water.nu_m2_s
         ),
-        &[
-            "speed, kn",
-            "free stream",
-            "wall",
-            "Re",
-            "measured, N",
-            "computed, N",
-            "error, %",
-            "C_T measured",
-            "C_T computed",
-            "1+k measured",
-            "1+k computed",
-            "viscous share",
-            "side force, N",
-            "converged (iterations)",
-            "cells",
-            "y+ mean",
-        ],
+        std::slice::from_ref(&v),
     );
-    for c in &v.rows {
-        t.row([
-            f(c.speed_kn, 2),
-            c.freestream.name().into(),
-            c.wall.name().into(),
-            format!("{:.3e}", c.reynolds),
-            f(c.measured_n, 1),
-            f(c.computed_n, 1),
-            f(c.error_percent, 1),
-            format!("{:.3e}", c.ct_measured),
-            format!("{:.3e}", c.ct_computed),
-            f(c.one_plus_k_measured, 3),
-            f(c.one_plus_k_computed, 3),
-            c.viscous_share.map_or("-".into(), |v| f(v, 3)),
-            format!(
-                "{} (swing {})",
-                f(c.side_force_n, 1),
-                f(c.side_force_swing_n, 1)
-            ),
-            format!("{} ({})", c.converged, c.iterations),
-            c.cells.to_string(),
-            f(c.yplus_mean, 0),
-        ]);
-    }
     out!("{}", t.render());
     Ok(())
 }
@@ -724,8 +683,74 @@ fn suboff_axisymmetric(a: &crate::args::CfdSuboffArgs) -> Result<()> {
     if a.json {
         return print_json(&rows);
     }
-    let mut t = Table::new(
+    let t = axisym_table(
         "DARPA SUBOFF bare hull, axisymmetric (5 deg wedge), wall resolved (y+ about 1), k-omega SST, Menter's ambient free stream, against Liu & Huang's towing tank",
+        &rows,
+    );
+    out!("{}", t.render());
+    Ok(())
+}
+
+/// SUBOFF's 3D validations as one table, a row per speed, free stream and
+/// wall condition of each (the command's, one mesh, and the report's, all
+/// three).
+pub(crate) fn suboff_table(title: &str, validations: &[hugmb_cfd::suboff::Validation]) -> Table {
+    let mut t = Table::new(
+        title,
+        &[
+            "mesh",
+            "speed, kn",
+            "free stream",
+            "wall",
+            "Re",
+            "measured, N",
+            "computed, N",
+            "error, %",
+            "C_T measured",
+            "C_T computed",
+            "1+k measured",
+            "1+k computed",
+            "viscous share",
+            "side force, N",
+            "converged (iterations)",
+            "cells",
+            "y+ mean",
+        ],
+    );
+    for v in validations {
+        for c in &v.rows {
+            t.row([
+                v.mesh.name().into(),
+                f(c.speed_kn, 2),
+                c.freestream.name().into(),
+                c.wall.name().into(),
+                format!("{:.3e}", c.reynolds),
+                f(c.measured_n, 1),
+                f(c.computed_n, 1),
+                f(c.error_percent, 1),
+                format!("{:.3e}", c.ct_measured),
+                format!("{:.3e}", c.ct_computed),
+                f(c.one_plus_k_measured, 3),
+                f(c.one_plus_k_computed, 3),
+                c.viscous_share.map_or("-".into(), |v| f(v, 3)),
+                format!(
+                    "{} (swing {})",
+                    f(c.side_force_n, 1),
+                    f(c.side_force_swing_n, 1)
+                ),
+                format!("{} ({})", c.converged, c.iterations),
+                c.cells.to_string(),
+                f(c.yplus_mean, 0),
+            ]);
+        }
+    }
+    t
+}
+
+/// The SUBOFF wedge's results as a table (the command's and the report's).
+pub(crate) fn axisym_table(title: &str, rows: &[hugmb_cfd::axisym::AxiResult]) -> Table {
+    let mut t = Table::new(
+        title,
         &[
             "speed, kn",
             "mesh",
@@ -741,7 +766,7 @@ fn suboff_axisymmetric(a: &crate::args::CfdSuboffArgs) -> Result<()> {
             "cells",
         ],
     );
-    for r in &rows {
+    for r in rows {
         t.row([
             f(r.case.speed_kn, 2),
             r.case.mesh.name().into(),
@@ -757,8 +782,7 @@ fn suboff_axisymmetric(a: &crate::args::CfdSuboffArgs) -> Result<()> {
             r.cells.to_string(),
         ]);
     }
-    out!("{}", t.render());
-    Ok(())
+    t
 }
 
 /// `hugmb cfd plate`: the flat plate's wall-treatment study (hugmb-cfd's

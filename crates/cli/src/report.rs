@@ -1414,45 +1414,18 @@ const SUBOFF: &[(&str, &str)] = &[
 /// bare hull's computed drag against Liu & Huang's measurements, per mesh
 /// and free stream.
 fn suboff_table() -> Result<Table> {
-    let mut t = Table::new(
+    let mut all = Vec::new();
+    for (mesh, text) in SUBOFF {
+        all.push(committed::<hugmb_cfd::suboff::Validation>(
+            &format!("designs/cfd/suboff/{mesh}-validation.json"),
+            text,
+        )?);
+    }
+    Ok(crate::cfd::suboff_table(
         "The 3D pipeline against a towing tank: the DARPA SUBOFF bare hull (Groves et al. 1989), drag against Liu & Huang's (1998) measured resistance, \
          per mesh and free-stream turbulence (designs/cfd/suboff; docs/VALIDATION.md, sessions 10 and 11: `sustained` holds the inlet's 1 %, whose frequency scale damps the boundary layer at this Re; `ambient` holds Menter's omega = 5 U / L)",
-        &[
-            "mesh",
-            "cells",
-            "speed_kn",
-            "Re",
-            "freestream",
-            "wall",
-            "measured_N",
-            "computed_N",
-            "error_pct",
-            "viscous_share",
-            "side_force_N",
-            "converged (iterations)",
-        ],
-    );
-    for (mesh, text) in SUBOFF {
-        let v: hugmb_cfd::suboff::Validation =
-            committed(&format!("designs/cfd/suboff/{mesh}-validation.json"), text)?;
-        for c in &v.rows {
-            t.row([
-                mesh.to_string(),
-                c.cells.to_string(),
-                f(c.speed_kn, 2),
-                format!("{:.2e}", c.reynolds),
-                c.freestream.name().to_string(),
-                c.wall.name().to_string(),
-                f(c.measured_n, 1),
-                f(c.computed_n, 1),
-                f(c.error_percent, 1),
-                c.viscous_share.map_or("-".into(), |v| f(v, 3)),
-                f(c.side_force_n, 1),
-                format!("{} ({})", c.converged, c.iterations),
-            ]);
-        }
-    }
-    Ok(t)
+        &all,
+    ))
 }
 
 /// The committed axisymmetric, wall-resolved SUBOFF runs (`hugmb cfd
@@ -1471,46 +1444,20 @@ const SUBOFF_AXI: &[(&str, &str)] = &[
 /// SUBOFF on a wedge with its wall resolved (session 11): the 3D
 /// pipeline's mesh and wall function taken out.
 fn suboff_axisymmetric_table() -> Result<Table> {
-    let mut t = Table::new(
-        "The DARPA SUBOFF bare hull on a 5 deg wedge with its wall resolved (y+ about 1; the same k-omega SST, dictionaries and \
-         ambient free stream as the 3D cases, without snappyHexMesh or a wall function; `hugmb cfd suboff --axisymmetric`, \
-         designs/cfd/suboff; docs/VALIDATION.md, session 11)",
-        &[
-            "mesh",
-            "cells",
-            "speed_kn",
-            "measured_N",
-            "computed_N",
-            "error_pct",
-            "pressure_N",
-            "friction_N",
-            "friction / Schoenherr",
-            "y+ mean",
-            "converged (iterations)",
-        ],
-    );
+    let mut rows = Vec::new();
     for (mesh, text) in SUBOFF_AXI {
-        let rows: Vec<hugmb_cfd::axisym::AxiResult> = committed(
+        let r: Vec<hugmb_cfd::axisym::AxiResult> = committed(
             &format!("designs/cfd/suboff/axisymmetric-{mesh}.json"),
             text,
         )?;
-        for r in &rows {
-            t.row([
-                mesh.to_string(),
-                r.cells.to_string(),
-                f(r.case.speed_kn, 2),
-                f(r.measured_n, 1),
-                f(r.computed_n, 1),
-                f(r.error_percent, 1),
-                f(r.pressure_n, 1),
-                f(r.viscous_n, 1),
-                f(r.viscous_n / r.schoenherr_friction_n, 3),
-                f(r.y_plus_mean, 2),
-                format!("{} ({})", r.converged, r.iterations),
-            ]);
-        }
+        rows.extend(r);
     }
-    Ok(t)
+    Ok(crate::cfd::axisym_table(
+        "The DARPA SUBOFF bare hull on a 5 deg wedge with its wall resolved (y+ about 1; the same k-omega SST, dictionaries and \
+         ambient free stream as the 3D cases, without snappyHexMesh or a wall function; `hugmb cfd suboff --axisymmetric`, \
+         designs/cfd/suboff; docs/VALIDATION.md, session 11)",
+        &rows,
+    ))
 }
 
 /// The wall treatment on a flat plate (session 11): the committed result
