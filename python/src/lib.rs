@@ -140,37 +140,78 @@ fn batch<const K: usize>(
     raise: bool,
     f: impl Fn(usize) -> hugmb_studies::Result<([f64; K], bool)> + Sync,
 ) -> PyResult<(Vec<f64>, Vec<bool>)> {
+    batch_chunks::<K>(py, n, raise, |range, out| {
+        for i in range {
+            out.put(i, f(i));
+        }
+    })
+}
+
+/// Where [`batch_chunks`]'s `f` puts each pose's result: one chunk's rows
+/// and flags, and the lowest failing index's error when asked to raise.
+struct Put<'a, const K: usize> {
+    start: usize,
+    rows: &'a mut [f64],
+    flags: &'a mut [bool],
+    raise: bool,
+    first: &'a std::sync::Mutex<Option<(usize, String)>>,
+}
+
+impl<const K: usize> Put<'_, K> {
+    /// Pose `i`'s values and in-box flag, or its error (NaN values).
+    #[inline]
+    fn put(&mut self, i: usize, r: hugmb_studies::Result<([f64; K], bool)>) {
+        let k = i - self.start;
+        match r {
+            Ok((v, inside)) => {
+                self.rows[k * K..(k + 1) * K].copy_from_slice(&v);
+                self.flags[2 * k] = inside;
+                self.flags[2 * k + 1] = true;
+            }
+            Err(e) => {
+                self.rows[k * K..(k + 1) * K].fill(f64::NAN);
+                if self.raise {
+                    let mut g = self.first.lock().unwrap_or_else(|p| p.into_inner());
+                    if g.as_ref().is_none_or(|(j, _)| i < *j) {
+                        *g = Some((i, e.to_string()));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// [`batch`] with `f` handed a whole chunk of poses at a time (a range of
+/// indices, and where to put each pose's result: every one must be put),
+/// for the batches that work on several poses at once.
+fn batch_chunks<const K: usize>(
+    py: Python<'_>,
+    n: usize,
+    raise: bool,
+    f: impl Fn(std::ops::Range<usize>, &mut Put<'_, K>) + Sync,
+) -> PyResult<(Vec<f64>, Vec<bool>)> {
     let (rows, flags, first) = py.detach(|| {
-        let mut rows = vec![f64::NAN; n * K];
+        // Zeros, not NaN: a zeroed allocation is mapped lazily (calloc), so
+        // its pages are first touched by the parallel writers below, not by
+        // one thread filling it here. Every pose is written, a failed one
+        // with NaN.
+        let mut rows = vec![0.0; n * K];
         let mut flags = vec![false; n * 2];
         let first = std::sync::Mutex::new(None::<(usize, String)>);
         rows.par_chunks_mut(K * CHUNK)
             .zip(flags.par_chunks_mut(2 * CHUNK))
             .enumerate()
             .for_each(|(c, (rows, flags))| {
-                for (k, (row, flag)) in rows
-                    .chunks_exact_mut(K)
-                    .zip(flags.chunks_exact_mut(2))
-                    .enumerate()
-                {
-                    let i = c * CHUNK + k;
-                    match f(i) {
-                        Ok((v, inside)) => {
-                            row.copy_from_slice(&v);
-                            flag[0] = inside;
-                            flag[1] = true;
-                        }
-                        Err(e) => {
-                            if raise {
-                                let mut g = first.lock().unwrap_or_else(|p| p.into_inner());
-                                if g.as_ref().is_none_or(|(j, _)| i < *j) {
-                                    *g = Some((i, e.to_string()));
-                                }
-                                return;
-                            }
-                        }
-                    }
-                }
+                let start = c * CHUNK;
+                let len = flags.len() / 2;
+                let mut put = Put {
+                    start,
+                    rows,
+                    flags,
+                    raise,
+                    first: &first,
+                };
+                f(start..start + len, &mut put);
             });
         (
             rows,
@@ -347,19 +388,43 @@ impl NativeDesign {
             None => None,
         };
         let p = &self.poser;
-        let (rows, flags) = batch::<5>(py, a.len(), raise, |i| {
-            let r = p.ik(a[i], b[i], s.map(|s| s[i]))?;
-            Ok((
-                [
-                    r.theta1_deg,
-                    r.theta2_deg,
-                    r.other_assembly.theta1_deg,
-                    r.other_assembly.theta2_deg,
-                    r.s_mm,
-                ],
-                r.in_safe_range,
-            ))
-        })?;
+        let (rows, flags) = match s {
+            // Given strokes: four poses to a SIMD vector (Poser::ik_batch).
+            Some(s) => batch_chunks::<5>(py, a.len(), raise, |range, out| {
+                let r = range.clone();
+                p.ik_batch(&a[r.clone()], &b[r.clone()], &s[r], |k, row| {
+                    out.put(
+                        range.start + k,
+                        row.map(|r| {
+                            (
+                                [
+                                    r.theta1_deg,
+                                    r.theta2_deg,
+                                    r.other_theta1_deg,
+                                    r.other_theta2_deg,
+                                    r.s_mm,
+                                ],
+                                r.in_safe_range,
+                            )
+                        }),
+                    )
+                })
+            })?,
+            // Chosen strokes: pose by pose (the choice scans the stroke).
+            None => batch::<5>(py, a.len(), raise, |i| {
+                let r = p.ik(a[i], b[i], None)?;
+                Ok((
+                    [
+                        r.theta1_deg,
+                        r.theta2_deg,
+                        r.other_assembly.theta1_deg,
+                        r.other_assembly.theta2_deg,
+                        r.s_mm,
+                    ],
+                    r.in_safe_range,
+                ))
+            })?,
+        };
         let phases = phase.then(|| {
             py.detach(|| {
                 (0..a.len())

@@ -1,5 +1,5 @@
 //! Criterion benchmarks of the kinematics, single thread:
-//! `cargo bench -p hugmb-mechanism --features std` (figures in docs/PERFORMANCE.md).
+//! `cargo bench -p hugmb-mechanism --features std,simd` (figures in docs/PERFORMANCE.md).
 
 use criterion::{Criterion, black_box, criterion_main};
 use hugmb_mechanism::*;
@@ -29,6 +29,15 @@ fn bench(c: &mut Criterion) {
     let drive = inverse(&g, att, s).unwrap();
     c.bench_function("ik", |b| {
         b.iter(|| inverse(&g, black_box(att), black_box(s)))
+    });
+    c.bench_function("inverse_roots (both assemblies, scalar)", |b| {
+        b.iter(|| inverse_roots(&g, black_box(att), black_box(s)))
+    });
+    #[cfg(feature = "simd")]
+    c.bench_function("batch::inverse_roots_x4 (4 poses, both assemblies)", |b| {
+        let a = [0.17, -0.2, 0.3, 0.05];
+        let bb = [-0.26, 0.1, 0.2, -0.4];
+        b.iter(|| batch::inverse_roots_x4(&g, black_box(a), black_box(bb), black_box([s; 4])))
     });
     c.bench_function("fk (from the planar estimate)", |b| {
         b.iter(|| forward(&g, black_box(drive), black_box(s)))

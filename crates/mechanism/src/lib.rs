@@ -13,6 +13,7 @@
 //! | [`geometry`] | Sect. 3.2, Fig 15 | structural parameters, validation |
 //! | [`closure`] | Eqs 3-1..3-11 | joint positions, closure residuals, partials |
 //! | [`ik`] | Sect. 3.2.1 | closed-form inverse kinematics, both assembly modes |
+//! | `batch` (feature `simd`) | Sect. 3.2.1 | the same IK four poses to a SIMD vector, for batches |
 //! | [`fk`] | Sect. 3.2.2, Eqs 3-12, 3-13 | exact coupled FK (Newton) and the planar version |
 //! | [`velocity`] | Sect. 3.2.5, Eqs 3-16, 3-17 | I, I^-1, condition, singularities; printed Eq 3-16 |
 //! | [`range`] | Sect. 3.2.3, Eq 3-14 | dead centres, transmission angle, safe drive range |
@@ -26,6 +27,8 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+#[cfg(feature = "simd")]
+pub mod batch;
 pub mod closure;
 pub mod error;
 pub mod fk;

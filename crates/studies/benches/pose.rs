@@ -18,6 +18,37 @@ fn poses(c: &mut Criterion) {
         let att = Attitude::new(10f64.to_radians(), -20f64.to_radians());
         b.iter(|| inverse_roots(&design.geometry, black_box(att), black_box(0.0)))
     });
+    // 4096 poses (one Python batch chunk), per batch: divide by 4096.
+    let n = 4096;
+    let a: Vec<f64> = (0..n).map(|i| 25.0 * ((i as f64 * 1.3).sin())).collect();
+    let bb: Vec<f64> = (0..n).map(|i| 25.0 * ((i as f64 * 2.7).sin())).collect();
+    let s = vec![0.0; n];
+    c.bench_function("Poser::ik_batch, 4096 poses", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            p.ik_batch(black_box(&a), black_box(&bb), black_box(&s), |_, r| {
+                if let Ok(r) = r {
+                    acc += r.theta1_deg;
+                }
+            });
+            acc
+        })
+    });
+    c.bench_function("batch::inverse_roots_x4, 4096 poses", |b| {
+        let ar: Vec<f64> = a.iter().map(|x| x.to_radians()).collect();
+        let br: Vec<f64> = bb.iter().map(|x| x.to_radians()).collect();
+        let mut out = vec![None; n];
+        b.iter(|| {
+            hugmb_mechanism::batch::inverse_roots_slices(
+                &design.geometry,
+                black_box(&ar),
+                black_box(&br),
+                black_box(&s),
+                &mut out,
+            );
+            out[n - 1]
+        })
+    });
     c.bench_function("Poser::fk", |b| {
         b.iter(|| p.fk(black_box(20.0), black_box(-10.0), black_box(0.0)))
     });

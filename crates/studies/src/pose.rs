@@ -41,6 +41,23 @@ pub struct Ik {
     pub other_assembly: Cranks,
 }
 
+/// One pose of [`Poser::ik_batch`]: [`Ik`]'s numbers, flat.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct IkRow {
+    /// Crank 1, home assembly, deg.
+    pub theta1_deg: f64,
+    /// Crank 2, home assembly, deg.
+    pub theta2_deg: f64,
+    /// Crank 1, other assembly, deg.
+    pub other_theta1_deg: f64,
+    /// Crank 2, other assembly, deg.
+    pub other_theta2_deg: f64,
+    /// Stroke, mm.
+    pub s_mm: f64,
+    /// Whether the home cranks lie inside the safe drive box.
+    pub in_safe_range: bool,
+}
+
 /// A pair of crank angles, deg.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Cranks {
@@ -218,6 +235,91 @@ impl Poser {
         })
     }
 
+    /// [`Poser::ik`] over many poses at given strokes (degrees, mm; the
+    /// slices as long as each other), four poses to a SIMD vector
+    /// ([`hugmb_mechanism::batch`]): `each(i, result)` for pose i, in order.
+    /// The rows equal [`Poser::ik`]'s to a few ulp (the vector maths
+    /// library's sin/cos and atan2); a pose the vector path refuses (a
+    /// stroke outside the design's, an unreachable pose, a non-finite input)
+    /// is handed to [`Poser::ik`], so its error is that function's.
+    pub fn ik_batch(
+        &self,
+        alpha_deg: &[f64],
+        beta_deg: &[f64],
+        s_mm: &[f64],
+        mut each: impl FnMut(usize, Result<IkRow>),
+    ) {
+        use hugmb_mechanism::batch::{LANES, inverse_roots_x4};
+        let g = self.geometry();
+        let (lo, hi) = (g.s_min(), g.s_max());
+        let n = alpha_deg.len().min(beta_deg.len()).min(s_mm.len());
+        // stroke_flag's test (1e-9 mm of slack, then clamped); outside it
+        // NaN, which the vector path refuses.
+        let stroke = |mm: f64| {
+            if mm >= lo * 1e3 - 1e-9 && mm <= hi * 1e3 + 1e-9 {
+                (mm * 1e-3).clamp(lo, hi)
+            } else {
+                f64::NAN
+            }
+        };
+        // Two vectors a step: their dependency chains (sin/cos, the bow
+        // points, sqrt, atan2) are independent, so the processor overlaps
+        // them.
+        const STEP: usize = 2 * LANES;
+        let mut i = 0;
+        while i < n {
+            let m = (n - i).min(STEP);
+            // The last step padded with the home pose.
+            let (mut a, mut b, mut s) = ([0.0; STEP], [0.0; STEP], [0.0; STEP]);
+            for l in 0..m {
+                a[l] = alpha_deg[i + l].to_radians();
+                b[l] = beta_deg[i + l].to_radians();
+                s[l] = stroke(s_mm[i + l]);
+            }
+            let half = |v: &[f64; STEP], h: usize| -> [f64; LANES] {
+                [
+                    v[h * LANES],
+                    v[h * LANES + 1],
+                    v[h * LANES + 2],
+                    v[h * LANES + 3],
+                ]
+            };
+            let r0 = inverse_roots_x4(g, half(&a, 0), half(&b, 0), half(&s, 0));
+            let r1 = inverse_roots_x4(g, half(&a, 1), half(&b, 1), half(&s, 1));
+            for l in 0..m {
+                let k = i + l;
+                let r = if l < LANES { r0[l] } else { r1[l - LANES] };
+                each(
+                    k,
+                    match r {
+                        Some([b1, b2]) => Ok(IkRow {
+                            theta1_deg: d(b1.home),
+                            theta2_deg: d(b2.home),
+                            other_theta1_deg: d(b1.other),
+                            other_theta2_deg: d(b2.other),
+                            s_mm: s[l] * 1e3,
+                            in_safe_range: self
+                                .env
+                                .drive_box
+                                .contains(Drive::new(b1.home, b2.home)),
+                        }),
+                        None => self
+                            .ik(alpha_deg[k], beta_deg[k], Some(s_mm[k]))
+                            .map(|r| IkRow {
+                                theta1_deg: r.theta1_deg,
+                                theta2_deg: r.theta2_deg,
+                                other_theta1_deg: r.other_assembly.theta1_deg,
+                                other_theta2_deg: r.other_assembly.theta2_deg,
+                                s_mm: r.s_mm,
+                                in_safe_range: r.in_safe_range,
+                            }),
+                    },
+                );
+            }
+            i += m;
+        }
+    }
+
     /// The pose's phase (Sect. 4.2.1): Phase I (s = 0), Phase II with the
     /// stroke it needs, or unreachable in the safe box (scans 200 strokes).
     pub fn phase(&self, alpha_deg: f64, beta_deg: f64) -> String {
@@ -348,6 +450,50 @@ mod tests {
             e.contains("the bow reaches beta =") && e.contains("the nearest pose being beta ="),
             "{e}"
         );
+    }
+
+    #[test]
+    fn the_batch_equals_ik_pose_by_pose_errors_included() {
+        let p = poser();
+        let (lo, hi) = p.stroke_range_mm();
+        let n = 67;
+        let f = |i: usize, k: f64| ((i as f64 * k).sin() * 1e4).fract();
+        let a: Vec<f64> = (0..n).map(|i| 32.0 * f(i, 1.3)).collect();
+        let b: Vec<f64> = (0..n).map(|i| 32.0 * f(i, 2.7)).collect();
+        let mut s: Vec<f64> = (0..n)
+            .map(|i| lo + (hi - lo) * (0.5 + 0.6 * f(i, 0.9)))
+            .collect();
+        s[7] = f64::NAN;
+        s[8] = hi; // the stroke's end itself
+        let mut a = a;
+        a[9] = f64::INFINITY;
+        let (mut seen, mut failed) = (0, 0);
+        p.ik_batch(&a, &b, &s, |i, got| {
+            assert_eq!(i, seen);
+            seen += 1;
+            match (p.ik(a[i], b[i], Some(s[i])), got) {
+                (Ok(w), Ok(g)) => {
+                    for (x, y) in [
+                        (w.theta1_deg, g.theta1_deg),
+                        (w.theta2_deg, g.theta2_deg),
+                        (w.other_assembly.theta1_deg, g.other_theta1_deg),
+                        (w.other_assembly.theta2_deg, g.other_theta2_deg),
+                        (w.s_mm, g.s_mm),
+                    ] {
+                        assert!((x - y).abs() < 1e-11, "pose {i}: {x} vs {y}");
+                    }
+                    assert_eq!(w.in_safe_range, g.in_safe_range, "pose {i}");
+                }
+                (Err(w), Err(g)) => {
+                    failed += 1;
+                    assert_eq!(w.to_string(), g.to_string());
+                }
+                (w, g) => panic!("pose {i}: ik {w:?}, batch {g:?}"),
+            }
+        });
+        assert_eq!(seen, n);
+        // Both outcomes are exercised (the poses reach past the workspace).
+        assert!(failed >= 3 && failed < n / 2, "{failed} of {n} failed");
     }
 
     #[test]
