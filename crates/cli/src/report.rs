@@ -725,6 +725,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
     }
     let mut hydro_tables = vec![crate::hydro::fit_table(&hs), hb];
     hydro_tables.extend(cfd_tables);
+    hydro_tables.push(mesh_pairs_table()?);
     hydro_tables.push(cylinder_table()?);
     hydro_tables.push(suboff_table()?);
     hydro_tables.push(suboff_axisymmetric_table()?);
@@ -1391,6 +1392,120 @@ fn committed<T: serde::de::DeserializeOwned>(path: &str, text: &str) -> Result<T
         value: path.into(),
         allowed: format!("the committed result: {e}"),
     })
+}
+
+/// The bow's mirror pairs on two meshes (session 13): the committed coarse
+/// cases and the medium ones of designs/cfd/medium-pairs.toml, as
+/// (mesh, AOA deg, |beta| deg, result at -beta, result at +beta).
+macro_rules! pair_case {
+    ($dir:literal, $aoa:literal, $sign:literal, $b:literal, $s:literal, $mesh:literal) => {
+        include_str!(concat!(
+            "../../../designs/cfd/",
+            $dir,
+            "/cases/aoa",
+            $aoa,
+            "_ss+0.0_a+0.0_b",
+            $sign,
+            $b,
+            "_s",
+            $s,
+            "_v0.500_",
+            $mesh,
+            "/result.json"
+        ))
+    };
+}
+macro_rules! pair {
+    ($dir:literal, $mesh:literal, $aoa:literal, $beta:literal, $s:literal) => {
+        (
+            $mesh,
+            $aoa,
+            $beta,
+            pair_case!($dir, $aoa, "-", $beta, $s, $mesh),
+            pair_case!($dir, $aoa, "+", $beta, $s, $mesh),
+        )
+    };
+}
+const MESH_PAIRS: &[(&str, &str, &str, &str, &str)] = &[
+    pair!(
+        "default-sweep-spalding-results",
+        "coarse",
+        "+0.0",
+        "20.0",
+        "+0.0"
+    ),
+    pair!("medium-pairs-results", "medium", "+0.0", "20.0", "+0.0"),
+    pair!(
+        "default-sweep-spalding-results",
+        "coarse",
+        "-3.0",
+        "30.0",
+        "-5.5"
+    ),
+    pair!("medium-pairs-results", "medium", "-3.0", "30.0", "-5.5"),
+    pair!(
+        "default-sweep-spalding-results",
+        "coarse",
+        "+0.0",
+        "30.0",
+        "-5.5"
+    ),
+    pair!("medium-pairs-results", "medium", "+0.0", "30.0", "-5.5"),
+    pair!(
+        "default-sweep-spalding-results",
+        "coarse",
+        "+3.0",
+        "30.0",
+        "-5.5"
+    ),
+    pair!("medium-pairs-results", "medium", "+3.0", "30.0", "-5.5"),
+];
+
+/// The turn's mesh test (session 13): each mirror pair's antisymmetric
+/// yaw moment by part (what turns the vehicle) and its symmetric part (the
+/// mesh's own asymmetry), coarse against medium.
+fn mesh_pairs_table() -> Result<Table> {
+    let mut t = Table::new(
+        "The turn's mesh test: the bow's mirror pairs (alpha 0) on the coarse and medium meshes; antisymmetric yaw moment N = (N(-beta) - N(+beta)) / 2 by part and in all, the pair's side force Y likewise, and the symmetric part of N (the solution's own asymmetry), N m and N about mid-length (designs/cfd/medium-pairs.toml; docs/VALIDATION.md, session 13: the bow's loads agree to 3 %, the net moment is a difference of large parts, and the fin's wake takes two states on the medium mesh)",
+        &[
+            "mesh",
+            "aoa_deg",
+            "beta_deg",
+            "bow_N_Nm",
+            "body_N_Nm",
+            "fin_N_Nm",
+            "total_N_Nm",
+            "total_Y_N",
+            "symmetric_N_Nm",
+        ],
+    );
+    let read = |text: &str| -> Result<serde_json::Value> {
+        committed::<serde_json::Value>("designs/cfd/medium-pairs-results", text)
+    };
+    let part = |v: &serde_json::Value, name: &str| -> f64 {
+        v["parts"]
+            .as_array()
+            .and_then(|ps| ps.iter().find(|p| p[0] == name))
+            .and_then(|p| p[1]["moment"][2].as_f64())
+            .unwrap_or(f64::NAN)
+    };
+    for (mesh, aoa, beta, minus, plus) in MESH_PAIRS {
+        let (m, p) = (read(minus)?, read(plus)?);
+        let num = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+        let anti = |a: f64, b: f64| 0.5 * (a - b);
+        t.row([
+            mesh.to_string(),
+            f(aoa.parse::<f64>().unwrap_or(f64::NAN), 1),
+            format!("+-{}", beta.trim_end_matches(".0")),
+            f(anti(part(&m, "bow"), part(&p, "bow")), 3),
+            f(anti(part(&m, "body"), part(&p, "body")), 3),
+            f(anti(part(&m, "fin"), part(&p, "fin")), 3),
+            f(anti(num(&m, "Mz_Nm"), num(&p, "Mz_Nm")), 3),
+            f(anti(num(&m, "Fy_N"), num(&p, "Fy_N")), 3),
+            f(0.5 * (num(&m, "Mz_Nm") + num(&p, "Mz_Nm")), 3),
+        ]);
+    }
+    Ok(t)
 }
 
 /// The towing-tank validations committed (`hugmb cfd suboff --mesh M`),
