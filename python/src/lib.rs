@@ -142,7 +142,9 @@ fn batch<const K: usize>(
 ) -> PyResult<(Vec<f64>, Vec<bool>)> {
     batch_chunks::<K>(py, n, raise, |range, out| {
         for i in range {
-            out.put(i, f(i));
+            if out.put(i, f(i)).is_break() {
+                return;
+            }
         }
     })
 }
@@ -159,14 +161,22 @@ struct Put<'a, const K: usize> {
 
 impl<const K: usize> Put<'_, K> {
     /// Pose `i`'s values and in-box flag, or its error (NaN values).
+    /// Breaks once a pose has failed in a batch that raises: the chunk's
+    /// later poses cannot be the lowest failing index, and their errors
+    /// (whose messages scan the stroke) need not be built.
     #[inline]
-    fn put(&mut self, i: usize, r: hugmb_studies::Result<([f64; K], bool)>) {
+    fn put(
+        &mut self,
+        i: usize,
+        r: hugmb_studies::Result<([f64; K], bool)>,
+    ) -> std::ops::ControlFlow<()> {
         let k = i - self.start;
         match r {
             Ok((v, inside)) => {
                 self.rows[k * K..(k + 1) * K].copy_from_slice(&v);
                 self.flags[2 * k] = inside;
                 self.flags[2 * k + 1] = true;
+                std::ops::ControlFlow::Continue(())
             }
             Err(e) => {
                 self.rows[k * K..(k + 1) * K].fill(f64::NAN);
@@ -175,15 +185,17 @@ impl<const K: usize> Put<'_, K> {
                     if g.as_ref().is_none_or(|(j, _)| i < *j) {
                         *g = Some((i, e.to_string()));
                     }
+                    return std::ops::ControlFlow::Break(());
                 }
+                std::ops::ControlFlow::Continue(())
             }
         }
     }
 }
 
 /// [`batch`] with `f` handed a whole chunk of poses at a time (a range of
-/// indices, and where to put each pose's result: every one must be put),
-/// for the batches that work on several poses at once.
+/// indices, and where to put each pose's result: every one, unless `put`
+/// says to stop), for the batches that work on several poses at once.
 fn batch_chunks<const K: usize>(
     py: Python<'_>,
     n: usize,

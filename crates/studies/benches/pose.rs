@@ -30,6 +30,7 @@ fn poses(c: &mut Criterion) {
                 if let Ok(r) = r {
                     acc += r.theta1_deg;
                 }
+                std::ops::ControlFlow::Continue(())
             });
             acc
         })

@@ -241,13 +241,15 @@ impl Poser {
     /// The rows equal [`Poser::ik`]'s to a few ulp (the vector maths
     /// library's sin/cos and atan2); a pose the vector path refuses (a
     /// stroke outside the design's, an unreachable pose, a non-finite input)
-    /// is handed to [`Poser::ik`], so its error is that function's.
+    /// is handed to [`Poser::ik`], so its error is that function's. `each`
+    /// may end the batch early (`ControlFlow::Break`: a caller that raises
+    /// on the first error need not have the rest's messages built).
     pub fn ik_batch(
         &self,
         alpha_deg: &[f64],
         beta_deg: &[f64],
         s_mm: &[f64],
-        mut each: impl FnMut(usize, Result<IkRow>),
+        mut each: impl FnMut(usize, Result<IkRow>) -> std::ops::ControlFlow<()>,
     ) {
         use hugmb_mechanism::batch::{LANES, inverse_roots_x4};
         let g = self.geometry();
@@ -289,7 +291,7 @@ impl Poser {
             for l in 0..m {
                 let k = i + l;
                 let r = if l < LANES { r0[l] } else { r1[l - LANES] };
-                each(
+                let flow = each(
                     k,
                     match r {
                         Some([b1, b2]) => Ok(IkRow {
@@ -315,6 +317,9 @@ impl Poser {
                             }),
                     },
                 );
+                if flow.is_break() {
+                    return;
+                }
             }
             i += m;
         }
@@ -490,10 +495,22 @@ mod tests {
                 }
                 (w, g) => panic!("pose {i}: ik {w:?}, batch {g:?}"),
             }
+            std::ops::ControlFlow::Continue(())
         });
         assert_eq!(seen, n);
         // Both outcomes are exercised (the poses reach past the workspace).
         assert!(failed >= 3 && failed < n / 2, "{failed} of {n} failed");
+        // A caller may stop at the first error: nothing after it is seen.
+        let mut last = None;
+        p.ik_batch(&a, &b, &s, |i, got| {
+            last = Some(i);
+            if got.is_err() {
+                std::ops::ControlFlow::Break(())
+            } else {
+                std::ops::ControlFlow::Continue(())
+            }
+        });
+        assert_eq!(last, Some(7), "the first failing pose is the NaN stroke's");
     }
 
     #[test]
