@@ -1396,15 +1396,17 @@ fn committed<T: serde::de::DeserializeOwned>(path: &str, text: &str) -> Result<T
 
 /// The bow's mirror pairs on two meshes (session 13): the committed coarse
 /// cases and the medium ones of designs/cfd/medium-pairs.toml, as
-/// (mesh, AOA deg, |beta| deg, result at -beta, result at +beta).
+/// (mesh, AOA deg, alpha deg, |beta| deg, result at -beta, result at +beta).
 macro_rules! pair_case {
-    ($dir:literal, $aoa:literal, $sign:literal, $b:literal, $s:literal, $mesh:literal) => {
+    ($dir:literal, $aoa:literal, $alpha:literal, $sign:literal, $b:literal, $s:literal, $mesh:literal) => {
         include_str!(concat!(
             "../../../designs/cfd/",
             $dir,
             "/cases/aoa",
             $aoa,
-            "_ss+0.0_a+0.0_b",
+            "_ss+0.0_a",
+            $alpha,
+            "_b",
             $sign,
             $b,
             "_s",
@@ -1416,49 +1418,115 @@ macro_rules! pair_case {
     };
 }
 macro_rules! pair {
-    ($dir:literal, $mesh:literal, $aoa:literal, $beta:literal, $s:literal) => {
+    ($dir:literal, $mesh:literal, $aoa:literal, $alpha:literal, $beta:literal, $s:literal) => {
         (
             $mesh,
             $aoa,
+            $alpha,
             $beta,
-            pair_case!($dir, $aoa, "-", $beta, $s, $mesh),
-            pair_case!($dir, $aoa, "+", $beta, $s, $mesh),
+            pair_case!($dir, $aoa, $alpha, "-", $beta, $s, $mesh),
+            pair_case!($dir, $aoa, $alpha, "+", $beta, $s, $mesh),
         )
     };
 }
-const MESH_PAIRS: &[(&str, &str, &str, &str, &str)] = &[
+#[allow(clippy::type_complexity)]
+const MESH_PAIRS: &[(&str, &str, &str, &str, &str, &str)] = &[
     pair!(
         "default-sweep-spalding-results",
         "coarse",
+        "+0.0",
         "+0.0",
         "20.0",
         "+0.0"
     ),
-    pair!("medium-pairs-results", "medium", "+0.0", "20.0", "+0.0"),
+    pair!(
+        "medium-pairs-results",
+        "medium",
+        "+0.0",
+        "+0.0",
+        "20.0",
+        "+0.0"
+    ),
     pair!(
         "default-sweep-spalding-results",
         "coarse",
         "-3.0",
-        "30.0",
-        "-5.5"
-    ),
-    pair!("medium-pairs-results", "medium", "-3.0", "30.0", "-5.5"),
-    pair!(
-        "default-sweep-spalding-results",
-        "coarse",
         "+0.0",
         "30.0",
         "-5.5"
     ),
-    pair!("medium-pairs-results", "medium", "+0.0", "30.0", "-5.5"),
+    pair!(
+        "medium-pairs-results",
+        "medium",
+        "-3.0",
+        "+0.0",
+        "30.0",
+        "-5.5"
+    ),
+    pair!(
+        "default-sweep-spalding-results",
+        "coarse",
+        "+0.0",
+        "+0.0",
+        "30.0",
+        "-5.5"
+    ),
+    pair!(
+        "medium-pairs-results",
+        "medium",
+        "+0.0",
+        "+0.0",
+        "30.0",
+        "-5.5"
+    ),
     pair!(
         "default-sweep-spalding-results",
         "coarse",
         "+3.0",
+        "+0.0",
         "30.0",
         "-5.5"
     ),
-    pair!("medium-pairs-results", "medium", "+3.0", "30.0", "-5.5"),
+    pair!(
+        "medium-pairs-results",
+        "medium",
+        "+3.0",
+        "+0.0",
+        "30.0",
+        "-5.5"
+    ),
+    pair!(
+        "default-sweep-spalding-results",
+        "coarse",
+        "+0.0",
+        "-10.0",
+        "30.0",
+        "-5.2"
+    ),
+    pair!(
+        "medium-pairs-results",
+        "medium",
+        "+0.0",
+        "-10.0",
+        "30.0",
+        "-5.2"
+    ),
+    pair!(
+        "default-sweep-spalding-results",
+        "coarse",
+        "+0.0",
+        "+10.0",
+        "30.0",
+        "-5.2"
+    ),
+    pair!(
+        "medium-pairs-results",
+        "medium",
+        "+0.0",
+        "+10.0",
+        "30.0",
+        "-5.2"
+    ),
 ];
 
 /// The turn's mesh test (session 13): each mirror pair's antisymmetric
@@ -1466,10 +1534,11 @@ const MESH_PAIRS: &[(&str, &str, &str, &str, &str)] = &[
 /// mesh's own asymmetry), coarse against medium.
 fn mesh_pairs_table() -> Result<Table> {
     let mut t = Table::new(
-        "The turn's mesh test: the bow's mirror pairs (alpha 0) on the coarse and medium meshes; antisymmetric yaw moment N = (N(-beta) - N(+beta)) / 2 by part and in all, the pair's side force Y likewise, and the symmetric part of N (the solution's own asymmetry), N m and N about mid-length (designs/cfd/medium-pairs.toml; docs/VALIDATION.md, session 13: the bow's loads agree to 3 %, the net moment is a difference of large parts, and the fin's wake takes two states on the medium mesh)",
+        "The turn's mesh test: the bow's mirror pairs on the coarse and medium meshes; antisymmetric yaw moment N = (N(-beta) - N(+beta)) / 2 by part and in all, the pair's side force Y likewise, and the symmetric part of N (the solution's own asymmetry), N m and N about mid-length (designs/cfd/medium-pairs.toml; docs/VALIDATION.md, session 13: the bow's loads agree to 3 %, the net moment is a difference of large parts, and the fin's wake takes two states on the medium mesh)",
         &[
             "mesh",
             "aoa_deg",
+            "alpha_deg",
             "beta_deg",
             "bow_N_Nm",
             "body_N_Nm",
@@ -1489,13 +1558,14 @@ fn mesh_pairs_table() -> Result<Table> {
             .and_then(|p| p[1]["moment"][2].as_f64())
             .unwrap_or(f64::NAN)
     };
-    for (mesh, aoa, beta, minus, plus) in MESH_PAIRS {
+    for (mesh, aoa, alpha, beta, minus, plus) in MESH_PAIRS {
         let (m, p) = (read(minus)?, read(plus)?);
         let num = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
         let anti = |a: f64, b: f64| 0.5 * (a - b);
         t.row([
             mesh.to_string(),
             f(aoa.parse::<f64>().unwrap_or(f64::NAN), 1),
+            f(alpha.parse::<f64>().unwrap_or(f64::NAN), 1),
             format!("+-{}", beta.trim_end_matches(".0")),
             f(anti(part(&m, "bow"), part(&p, "bow")), 3),
             f(anti(part(&m, "body"), part(&p, "body")), 3),
