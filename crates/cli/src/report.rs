@@ -1534,7 +1534,7 @@ const MESH_PAIRS: &[(&str, &str, &str, &str, &str, &str)] = &[
 /// mesh's own asymmetry), coarse against medium.
 fn mesh_pairs_table() -> Result<Table> {
     let mut t = Table::new(
-        "The turn's mesh test: the bow's mirror pairs on the coarse and medium meshes; antisymmetric yaw moment N = (N(-beta) - N(+beta)) / 2 by part and in all, the pair's side force Y likewise, and the symmetric part of N (the solution's own asymmetry), N m and N about mid-length (designs/cfd/medium-pairs.toml; docs/VALIDATION.md, session 13: the bow's loads agree to 3 %, the net moment is a difference of large parts, and the fin's wake takes two states on the medium mesh)",
+        "The turn's mesh test: the bow's mirror pairs on the coarse and medium meshes; antisymmetric yaw moment N = (N(-beta) - N(+beta)) / 2 by part and in all, the pair's side force Y likewise, and the symmetric part of N (the solution's own asymmetry), N m and N about mid-length (designs/cfd/medium-pairs.toml; docs/VALIDATION.md, session 13: the bow's own moment agrees within 5 %, the net moment, a difference of large parts, by -24 to +15 %, and the fin's wake takes two states on the medium mesh)",
         &[
             "mesh",
             "aoa_deg",
