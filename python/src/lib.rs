@@ -12,7 +12,7 @@
 use clap::ValueEnum;
 use hugmb_design::Design;
 use hugmb_studies::choice::{ControllerArg, ObserverArg, ProfileArg, ReferenceArg, SensorArg};
-use hugmb_studies::pose::Poser;
+use hugmb_studies::pose::{IkRow, Poser};
 use hugmb_studies::vehicle::{VehicleDesign, default_cfd_rows, setup};
 use hugmb_vehicle::manoeuvre::{DepthHoldSpec, GlideSpec, SpiralSpec, TurnSpec};
 use numpy::{PyArray1, PyReadonlyArray1};
@@ -238,6 +238,21 @@ fn batch_chunks<const K: usize>(
     }
 }
 
+/// An IK row's columns as `ik` returns them (theta1, theta2, other
+/// theta1, other theta2, s mm) and its in-box flag.
+fn ik_values(r: IkRow) -> ([f64; 5], bool) {
+    (
+        [
+            r.theta1_deg,
+            r.theta2_deg,
+            r.other_theta1_deg,
+            r.other_theta2_deg,
+            r.s_mm,
+        ],
+        r.in_safe_range,
+    )
+}
+
 /// A row-major buffer as an (n, K) numpy array (no copy).
 fn table<'py, const K: usize, T: numpy::Element>(
     py: Python<'py>,
@@ -405,36 +420,12 @@ impl NativeDesign {
             Some(s) => batch_chunks::<5>(py, a.len(), raise, |range, out| {
                 let r = range.clone();
                 p.ik_batch(&a[r.clone()], &b[r.clone()], &s[r], |k, row| {
-                    out.put(
-                        range.start + k,
-                        row.map(|r| {
-                            (
-                                [
-                                    r.theta1_deg,
-                                    r.theta2_deg,
-                                    r.other_theta1_deg,
-                                    r.other_theta2_deg,
-                                    r.s_mm,
-                                ],
-                                r.in_safe_range,
-                            )
-                        }),
-                    )
+                    out.put(range.start + k, row.map(ik_values))
                 })
             })?,
             // Chosen strokes: pose by pose (the choice scans the stroke).
             None => batch::<5>(py, a.len(), raise, |i| {
-                let r = p.ik(a[i], b[i], None)?;
-                Ok((
-                    [
-                        r.theta1_deg,
-                        r.theta2_deg,
-                        r.other_assembly.theta1_deg,
-                        r.other_assembly.theta2_deg,
-                        r.s_mm,
-                    ],
-                    r.in_safe_range,
-                ))
+                Ok(ik_values(IkRow::from(&p.ik(a[i], b[i], None)?)))
             })?,
         };
         let phases = phase.then(|| {

@@ -1396,7 +1396,7 @@ fn committed<T: serde::de::DeserializeOwned>(path: &str, text: &str) -> Result<T
 
 /// The bow's mirror pairs on two meshes (session 13): the committed coarse
 /// cases and the medium ones of designs/cfd/medium-pairs.toml, as
-/// (mesh, AOA deg, alpha deg, |beta| deg, result at -beta, result at +beta).
+/// result files named by pose.
 macro_rules! pair_case {
     ($dir:literal, $aoa:literal, $alpha:literal, $sign:literal, $b:literal, $s:literal, $mesh:literal) => {
         include_str!(concat!(
@@ -1417,116 +1417,63 @@ macro_rules! pair_case {
         ))
     };
 }
-macro_rules! pair {
-    ($dir:literal, $mesh:literal, $aoa:literal, $alpha:literal, $beta:literal, $s:literal) => {
+/// One pose's pair on both meshes: (AOA, alpha, |beta|, [coarse at -beta,
+/// coarse at +beta, medium at -beta, medium at +beta]).
+macro_rules! pose {
+    ($aoa:literal, $alpha:literal, $beta:literal, $s:literal) => {
         (
-            $mesh,
             $aoa,
             $alpha,
             $beta,
-            pair_case!($dir, $aoa, $alpha, "-", $beta, $s, $mesh),
-            pair_case!($dir, $aoa, $alpha, "+", $beta, $s, $mesh),
+            [
+                pair_case!(
+                    "default-sweep-spalding-results",
+                    $aoa,
+                    $alpha,
+                    "-",
+                    $beta,
+                    $s,
+                    "coarse"
+                ),
+                pair_case!(
+                    "default-sweep-spalding-results",
+                    $aoa,
+                    $alpha,
+                    "+",
+                    $beta,
+                    $s,
+                    "coarse"
+                ),
+                pair_case!(
+                    "medium-pairs-results",
+                    $aoa,
+                    $alpha,
+                    "-",
+                    $beta,
+                    $s,
+                    "medium"
+                ),
+                pair_case!(
+                    "medium-pairs-results",
+                    $aoa,
+                    $alpha,
+                    "+",
+                    $beta,
+                    $s,
+                    "medium"
+                ),
+            ],
         )
     };
 }
 #[allow(clippy::type_complexity)]
-const MESH_PAIRS: &[(&str, &str, &str, &str, &str, &str)] = &[
-    pair!(
-        "default-sweep-spalding-results",
-        "coarse",
-        "+0.0",
-        "+0.0",
-        "20.0",
-        "+0.0"
-    ),
-    pair!(
-        "medium-pairs-results",
-        "medium",
-        "+0.0",
-        "+0.0",
-        "20.0",
-        "+0.0"
-    ),
-    pair!(
-        "default-sweep-spalding-results",
-        "coarse",
-        "-3.0",
-        "+0.0",
-        "30.0",
-        "-5.5"
-    ),
-    pair!(
-        "medium-pairs-results",
-        "medium",
-        "-3.0",
-        "+0.0",
-        "30.0",
-        "-5.5"
-    ),
-    pair!(
-        "default-sweep-spalding-results",
-        "coarse",
-        "+0.0",
-        "+0.0",
-        "30.0",
-        "-5.5"
-    ),
-    pair!(
-        "medium-pairs-results",
-        "medium",
-        "+0.0",
-        "+0.0",
-        "30.0",
-        "-5.5"
-    ),
-    pair!(
-        "default-sweep-spalding-results",
-        "coarse",
-        "+3.0",
-        "+0.0",
-        "30.0",
-        "-5.5"
-    ),
-    pair!(
-        "medium-pairs-results",
-        "medium",
-        "+3.0",
-        "+0.0",
-        "30.0",
-        "-5.5"
-    ),
-    pair!(
-        "default-sweep-spalding-results",
-        "coarse",
-        "+0.0",
-        "-10.0",
-        "30.0",
-        "-5.2"
-    ),
-    pair!(
-        "medium-pairs-results",
-        "medium",
-        "+0.0",
-        "-10.0",
-        "30.0",
-        "-5.2"
-    ),
-    pair!(
-        "default-sweep-spalding-results",
-        "coarse",
-        "+0.0",
-        "+10.0",
-        "30.0",
-        "-5.2"
-    ),
-    pair!(
-        "medium-pairs-results",
-        "medium",
-        "+0.0",
-        "+10.0",
-        "30.0",
-        "-5.2"
-    ),
+const MESH_PAIRS: &[(&str, &str, &str, [&str; 4])] = &[
+    pose!("+0.0", "+0.0", "20.0", "+0.0"),
+    pose!("-3.0", "+0.0", "30.0", "-5.5"),
+    pose!("+0.0", "+0.0", "30.0", "-5.5"),
+    pose!("+3.0", "+0.0", "30.0", "-5.5"),
+    pose!("+0.0", "-10.0", "30.0", "-5.2"),
+    pose!("+0.0", "+10.0", "30.0", "-5.2"),
 ];
 
 /// The turn's mesh test (session 13): each mirror pair's antisymmetric
@@ -1558,22 +1505,27 @@ fn mesh_pairs_table() -> Result<Table> {
             .and_then(|p| p[1]["moment"][2].as_f64())
             .unwrap_or(f64::NAN)
     };
-    for (mesh, aoa, alpha, beta, minus, plus) in MESH_PAIRS {
-        let (m, p) = (read(minus)?, read(plus)?);
-        let num = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
-        let anti = |a: f64, b: f64| 0.5 * (a - b);
-        t.row([
-            mesh.to_string(),
-            f(aoa.parse::<f64>().unwrap_or(f64::NAN), 1),
-            f(alpha.parse::<f64>().unwrap_or(f64::NAN), 1),
-            format!("+-{}", beta.trim_end_matches(".0")),
-            f(anti(part(&m, "bow"), part(&p, "bow")), 3),
-            f(anti(part(&m, "body"), part(&p, "body")), 3),
-            f(anti(part(&m, "fin"), part(&p, "fin")), 3),
-            f(anti(num(&m, "Mz_Nm"), num(&p, "Mz_Nm")), 3),
-            f(anti(num(&m, "Fy_N"), num(&p, "Fy_N")), 3),
-            f(0.5 * (num(&m, "Mz_Nm") + num(&p, "Mz_Nm")), 3),
-        ]);
+    for (aoa, alpha, beta, cases) in MESH_PAIRS {
+        for (mesh, minus, plus) in [
+            ("coarse", cases[0], cases[1]),
+            ("medium", cases[2], cases[3]),
+        ] {
+            let (m, p) = (read(minus)?, read(plus)?);
+            let num = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+            let anti = |a: f64, b: f64| 0.5 * (a - b);
+            t.row([
+                mesh.to_string(),
+                f(aoa.parse::<f64>().unwrap_or(f64::NAN), 1),
+                f(alpha.parse::<f64>().unwrap_or(f64::NAN), 1),
+                format!("+-{}", beta.trim_end_matches(".0")),
+                f(anti(part(&m, "bow"), part(&p, "bow")), 3),
+                f(anti(part(&m, "body"), part(&p, "body")), 3),
+                f(anti(part(&m, "fin"), part(&p, "fin")), 3),
+                f(anti(num(&m, "Mz_Nm"), num(&p, "Mz_Nm")), 3),
+                f(anti(num(&m, "Fy_N"), num(&p, "Fy_N")), 3),
+                f(0.5 * (num(&m, "Mz_Nm") + num(&p, "Mz_Nm")), 3),
+            ]);
+        }
     }
     Ok(t)
 }

@@ -58,6 +58,19 @@ pub struct IkRow {
     pub in_safe_range: bool,
 }
 
+impl From<&Ik> for IkRow {
+    fn from(r: &Ik) -> Self {
+        IkRow {
+            theta1_deg: r.theta1_deg,
+            theta2_deg: r.theta2_deg,
+            other_theta1_deg: r.other_assembly.theta1_deg,
+            other_theta2_deg: r.other_assembly.theta2_deg,
+            s_mm: r.s_mm,
+            in_safe_range: r.in_safe_range,
+        }
+    }
+}
+
 /// A pair of crank angles, deg.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Cranks {
@@ -253,17 +266,10 @@ impl Poser {
     ) {
         use hugmb_mechanism::batch::{LANES, inverse_roots_x4};
         let g = self.geometry();
-        let (lo, hi) = (g.s_min(), g.s_max());
         let n = alpha_deg.len().min(beta_deg.len()).min(s_mm.len());
-        // stroke_flag's test (1e-9 mm of slack, then clamped); outside it
-        // NaN, which the vector path refuses.
-        let stroke = |mm: f64| {
-            if mm >= lo * 1e3 - 1e-9 && mm <= hi * 1e3 + 1e-9 {
-                (mm * 1e-3).clamp(lo, hi)
-            } else {
-                f64::NAN
-            }
-        };
+        // The scalar path's stroke (checked, clamped); a refused one NaN,
+        // which the vector path refuses too (and hands back to `ik`).
+        let stroke = |mm: f64| self.stroke(mm).unwrap_or(f64::NAN);
         // Two vectors a step: their dependency chains (sin/cos, the bow
         // points, sqrt, atan2) are independent, so the processor overlaps
         // them.
@@ -307,14 +313,7 @@ impl Poser {
                         }),
                         None => self
                             .ik(alpha_deg[k], beta_deg[k], Some(s_mm[k]))
-                            .map(|r| IkRow {
-                                theta1_deg: r.theta1_deg,
-                                theta2_deg: r.theta2_deg,
-                                other_theta1_deg: r.other_assembly.theta1_deg,
-                                other_theta2_deg: r.other_assembly.theta2_deg,
-                                s_mm: r.s_mm,
-                                in_safe_range: r.in_safe_range,
-                            }),
+                            .map(|r| IkRow::from(&r)),
                     },
                 );
                 if flow.is_break() {
