@@ -666,6 +666,19 @@ pub struct CaseInfo {
     /// before it was a choice).
     #[serde(default, skip_serializing_if = "WallFunction::is_nutk")]
     pub wall: WallFunction,
+    /// A 3D case continued in time from a steady one ([`crate::urans`]):
+    /// its run goes to the plan's end time and averages the loads over the
+    /// plan's window; left out of the JSON of a steady case.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transient: Option<crate::urans::UransPlan>,
+}
+
+impl CaseInfo {
+    /// Whether the case runs in time (pimpleFoam): a 2D section, or a 3D
+    /// case continued from a steady one.
+    pub fn is_transient(&self) -> bool {
+        self.section || self.transient.is_some()
+    }
 }
 
 /// The water's density and viscosity, each in its range, naming the field.
@@ -780,6 +793,7 @@ impl CaseSpec {
             section: self.body.section,
             freestream: self.freestream,
             wall: self.wall,
+            transient: None,
         }
     }
 

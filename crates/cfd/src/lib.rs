@@ -23,6 +23,7 @@
 //! | [`axisym`] | the SUBOFF hull on a wedge with its wall resolved: the 3D pipeline's mesh and wall function separated from the model |
 //! | [`plate`] | a flat plate: the wall treatments of nu_t (resolved, nutk, Spalding) against one another and the plate lines |
 //! | [`wall`] | where a finished case's friction acts along the hull: local C_f and y+ from the nose to the tail |
+//! | [`urans`] | a steady 3D case continued in time (pimpleFoam): is the steady answer one? Loads averaged over a window, a settle test |
 //! | [`gci`](mod@gci) | grid convergence: Richardson extrapolation and the GCI (Celik et al. 2008) |
 //!
 //! Units: SI and radians inside; the far-field velocity is the water's
@@ -47,6 +48,7 @@ mod steady;
 pub mod suboff;
 pub mod sweep;
 pub mod template;
+pub mod urans;
 pub mod wall;
 
 pub use case::{Body, CaseSpec, Freestream, Inflow, MeshLevel, WallFunction};

@@ -181,6 +181,14 @@ pub struct CaseResult {
     /// default ([`Criterion::LEGACY`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub criterion: Option<Criterion>,
+    /// A continuation in time ([`crate::urans`]): the averaging window
+    /// [from, to], s; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub window_s: Option<[f64; 2]>,
+    /// A continuation's settle test: the mean of the window's second half
+    /// less its first's, (X, Y, Z, K, M, N) in N and N m; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drift: Option<[f64; 6]>,
 }
 
 /// A steady run's convergence test: every load's range over the last
@@ -662,8 +670,10 @@ pub fn run_case_with_progress(
         mesh(case)?
     };
     let max_iter = opts.max_iter.unwrap_or(info.max_iter);
-    if info.section {
-        // A transient run ends at its written end time (or once periodic).
+    let transient = info.is_transient();
+    if transient {
+        // A transient run ends at its written end time (or, a section, once
+        // periodic).
         set_control(case, &[("stopAt", "endTime".into())])?;
     } else {
         set_end_time(case, max_iter)?;
@@ -676,7 +686,7 @@ pub fn run_case_with_progress(
         }
     }
     // The solver, watched.
-    let app = if info.section {
+    let app = if transient {
         "pimpleFoam"
     } else if info.inflow.is_rotating() {
         "SRFSimpleFoam"
@@ -686,7 +696,9 @@ pub fn run_case_with_progress(
     let drag_dir = info.inflow.drag_direction();
     let q = 0.5 * info.rho * info.inflow.speed * info.inflow.speed;
     let scales = (q * info.ref_area, q * info.ref_area * info.length);
-    let total = if info.section {
+    let total = if let Some(plan) = &info.transient {
+        plan.end_s(info.length, info.inflow.speed)
+    } else if info.section {
         crate::case::SECTION_END_LENGTHS * info.length / info.inflow.speed
     } else {
         f64::from(max_iter)
@@ -696,7 +708,10 @@ pub fn run_case_with_progress(
             if let Some(last) = h.last() {
                 progress(last.iter, total);
             }
-            if info.section {
+            if info.transient.is_some() {
+                // A continuation runs to its end: its window is fixed.
+                false
+            } else if info.section {
                 section_shedding(&h, &info).is_ok_and(|s| s.periodic)
             } else {
                 judge(&h, drag_dir, scales, opts).0
@@ -716,7 +731,18 @@ pub fn run_case_with_progress(
     // The averaging window: the last `window` iterations of a steady run,
     // the last whole shedding periods of a section's transient one (its last
     // fifth when it has not shed enough periods yet).
-    let (converged, mean, swing, span, strouhal) = if info.section {
+    let mut drift = None;
+    let (converged, mean, swing, span, strouhal) = if let Some(plan) = &info.transient {
+        let t0 = plan.average_from_s(info.length, info.inflow.speed);
+        let tail: Vec<ForceSample> = hist.iter().filter(|s| s.iter >= t0).copied().collect();
+        let (mean, swing) = window_stats(&tail);
+        let (ok, d) = crate::urans::settled(&tail, scales, plan.tol);
+        // Settled, and the run reached its end (not one cut short).
+        let end = plan.end_s(info.length, info.inflow.speed);
+        let reached = hist.last().is_some_and(|s| s.iter >= end * (1.0 - 1e-6));
+        drift = Some(d);
+        (ok && reached, mean, swing, (t0, f64::INFINITY), None)
+    } else if info.section {
         let sh = section_shedding(&hist, &info);
         let (t0, t1) = match &sh {
             Ok(s) => (s.window_s[0], s.window_s[1]),
@@ -773,7 +799,7 @@ pub fn run_case_with_progress(
         drag_N: drag,
         converged,
         // A transient history's "iteration" is its time: count its steps.
-        iterations: if info.section {
+        iterations: if transient {
             hist.len() as u64
         } else {
             hist.last().map_or(0, |s| s.iter as u64)
@@ -789,8 +815,13 @@ pub fn run_case_with_progress(
         np,
         warm_start: warm,
         strouhal,
-        simulated_s: info.section.then(|| hist.last().map_or(0.0, |s| s.iter)),
-        criterion: (!info.section).then(|| opts.criterion()),
+        simulated_s: transient.then(|| hist.last().map_or(0.0, |s| s.iter)),
+        criterion: (!transient).then(|| opts.criterion()),
+        window_s: info
+            .transient
+            .as_ref()
+            .map(|_| [span.0, hist.last().map_or(span.0, |s| s.iter)]),
+        drift,
     })
 }
 

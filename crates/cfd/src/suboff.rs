@@ -606,6 +606,8 @@ mod tests {
             strouhal: None,
             simulated_s: None,
             criterion: None,
+            window_s: None,
+            drift: None,
         };
         let p = TOWING_TANK[0];
         let c = Comparison::new(

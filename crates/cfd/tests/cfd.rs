@@ -442,6 +442,8 @@ fn fake_result(x: f64, z: f64, m: f64) -> CaseResult {
         strouhal: None,
         simulated_s: None,
         criterion: None,
+        window_s: None,
+        drift: None,
     }
 }
 
@@ -639,4 +641,91 @@ fn warm_start_shift_moves_every_internal_vector() {
         )
         .is_none()
     );
+}
+
+/// A steady case continued in time: the mesh and the latest iteration's
+/// fields become the continuation's time 0, its dictionaries are
+/// pimpleFoam's with the steady case's own force functions, the plan is
+/// recorded, and what cannot be continued is refused with its reason.
+#[test]
+fn urans_continuation_of_a_steady_case() {
+    use hugmb_cfd::urans::{UransPlan, write_continuation};
+    let dir = tempfile::tempdir().unwrap();
+    let steady = dir.path().join("steady");
+    let mut spec = default_spec(MeshLevel::Coarse);
+    spec.inflow.aoa = 0.0;
+    spec.write(&steady).unwrap();
+    let out = dir.path().join("urans");
+    let plan = UransPlan::default();
+    // Not meshed yet: refused, naming what to do.
+    let e = write_continuation(&steady, &out, &plan)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("meshed case"), "{e}");
+    // A stand-in for a mesh and for iterations 200 and 400.
+    let mesh = steady.join("constant/polyMesh");
+    std::fs::create_dir_all(&mesh).unwrap();
+    std::fs::write(mesh.join("faces"), "faces").unwrap();
+    std::fs::write(steady.join("log.checkMesh"), "    cells:            1234\n").unwrap();
+    for it in ["200", "400"] {
+        let t = steady.join(it);
+        std::fs::create_dir_all(&t).unwrap();
+        for f in ["U", "p", "k", "omega", "nut"] {
+            std::fs::write(t.join(f), format!("{f} at {it}")).unwrap();
+        }
+    }
+    let e = write_continuation(
+        &steady,
+        &out,
+        &UransPlan {
+            average_lengths: 20.0,
+            ..plan.clone()
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.starts_with("average_lengths"), "{e}");
+    let info = write_continuation(&steady, &out, &plan).unwrap();
+    let p = info.transient.as_ref().unwrap();
+    assert_eq!(p.from_iteration, 400.0);
+    assert!(info.is_transient() && !info.section);
+    for f in ["U", "p", "k", "omega", "nut"] {
+        let text = std::fs::read_to_string(out.join("0").join(f)).unwrap();
+        assert_eq!(text, format!("{f} at 400"));
+    }
+    assert!(out.join("constant/polyMesh/faces").exists());
+    let control = std::fs::read_to_string(out.join("system/controlDict")).unwrap();
+    assert!(control.contains("application     pimpleFoam;"));
+    assert!(control.contains("adjustTimeStep  yes;"));
+    let l_u = info.length / info.inflow.speed;
+    let end: f64 = control
+        .lines()
+        .find_map(|l| l.strip_prefix("endTime"))
+        .and_then(|v| v.trim().trim_end_matches(';').parse().ok())
+        .unwrap();
+    assert!((end - 8.0 * l_u).abs() < 1e-9 * end, "{end}");
+    // The steady case's force functions, part by part, carried over.
+    let steady_control = std::fs::read_to_string(steady.join("system/controlDict")).unwrap();
+    for part in &info.parts {
+        let name = format!("forces_{part}");
+        assert!(
+            steady_control.contains(&name) && control.contains(&name),
+            "{name}"
+        );
+    }
+    let schemes = std::fs::read_to_string(out.join("system/fvSchemes")).unwrap();
+    assert!(schemes.contains("default backward;"));
+    let solution = std::fs::read_to_string(out.join("system/fvSolution")).unwrap();
+    assert!(solution.contains("nOuterCorrectors 2;"));
+    // The info read back is the one written; a second write is refused.
+    assert_eq!(hugmb_cfd::run::case_info(&out).unwrap(), info);
+    let e = write_continuation(&steady, &out, &plan)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("without a case"), "{e}");
+    // A continuation is not continued again.
+    let e = write_continuation(&out, &dir.path().join("again"), &plan)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("continuation already"), "{e}");
 }

@@ -875,6 +875,54 @@ pub enum CfdCommand {
     /// and y+ in bins from the nose to the tail (OpenFOAM's wallShearStress on the latest time),
     /// for one case or several side by side (a 3D case against the SUBOFF wedge, say).
     Wall(CfdWallArgs),
+    /// Continue a steady 3D case in time (URANS, pimpleFoam) from its latest fields on its own
+    /// mesh, and average its loads over the run's last part: whether the steady answer is one
+    /// (a case that never met the steady test, a mirror pair whose wake took two states).
+    /// Resumable: run it again on the same folder.
+    Urans(CfdUransArgs),
+}
+
+/// `cfd urans` arguments.
+#[derive(Debug, Args)]
+pub struct CfdUransArgs {
+    /// The steady case to continue (meshed and run, at least one iteration written).
+    pub steady: PathBuf,
+    /// Simulated time, in body lengths of travel (L / U).
+    #[arg(long, default_value = "8", allow_hyphen_values = true, value_parser = travel_l)]
+    pub lengths: f64,
+    /// The averaging window at the run's end, body lengths of travel (at most --lengths).
+    #[arg(long, default_value = "4", allow_hyphen_values = true, value_parser = travel_l)]
+    pub average: f64,
+    /// The Courant number the time step is held at.
+    #[arg(long, default_value = "2", allow_hyphen_values = true, value_parser = courant)]
+    pub max_co: f64,
+    /// PIMPLE outer correctors a time step.
+    #[arg(long, default_value = "2", allow_hyphen_values = true, value_parser = outer_correctors)]
+    pub outer: u32,
+    /// MPI ranks (1: serial).
+    #[arg(long, allow_hyphen_values = true, default_value = "1", value_parser = ranks)]
+    pub np: u32,
+    /// The continuation's folder: written when it holds no case, resumed when it holds one.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A run's length in body lengths of travel, (0, 1000].
+pub fn travel_l(s: &str) -> Result<f64, String> {
+    positive_up_to(s, 1000.0, "(L / U)")
+}
+
+/// A Courant number, (0, 20].
+pub fn courant(s: &str) -> Result<f64, String> {
+    positive_up_to(s, 20.0, "")
+}
+
+/// PIMPLE outer correctors, 1..=20.
+pub fn outer_correctors(s: &str) -> Result<u32, String> {
+    whole(s, 1, 20)
 }
 
 /// `cfd suboff` arguments.

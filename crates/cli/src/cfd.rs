@@ -31,7 +31,7 @@ pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
                 ..RunOptions::default()
             };
             let bar = run_bar("ETA to the limit");
-            let section = hugmb_cfd::run::case_info(&a.dir).is_ok_and(|i| i.section);
+            let section = hugmb_cfd::run::case_info(&a.dir).is_ok_and(|i| i.is_transient());
             let mut progress = |done: f64, total: f64| {
                 if let Some(b) = &bar {
                     b.set_position((1000.0 * done / total).clamp(0.0, 1000.0) as u64);
@@ -148,6 +148,7 @@ pub fn cfd(design: &Design, c: &CfdCommand) -> Result<()> {
         }
         CfdCommand::Field(a) => field(a),
         CfdCommand::Wall(a) => wall(a),
+        CfdCommand::Urans(a) => urans(a),
         CfdCommand::Suboff(a) => suboff(a),
         CfdCommand::Plate(a) => plate(a),
         CfdCommand::Collect(a) => {
@@ -450,6 +451,136 @@ fn gci(a: &crate::args::CfdGciArgs) -> Result<()> {
 
 /// `cfd cylinder`: writes the case unless the folder holds it, runs it to
 /// periodic shedding with a progress bar on a terminal, and compares.
+fn urans(a: &crate::args::CfdUransArgs) -> Result<()> {
+    use hugmb_cfd::urans::{self, UransPlan};
+    let plan = UransPlan {
+        lengths: a.lengths,
+        average_lengths: a.average,
+        max_co: a.max_co,
+        outer: a.outer,
+        ..UransPlan::default()
+    };
+    let info = match hugmb_cfd::run::case_info(&a.out) {
+        Ok(existing) => {
+            let Some(p) = &existing.transient else {
+                return Err(CliError::Flag {
+                    flag: "--out",
+                    value: a.out.display().to_string(),
+                    allowed: "a new folder, or one holding a continuation (it holds a steady case, left untouched)".into(),
+                });
+            };
+            let same = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
+            if !(same(p.lengths, plan.lengths)
+                && same(p.average_lengths, plan.average_lengths)
+                && same(p.max_co, plan.max_co)
+                && p.outer == plan.outer)
+            {
+                return Err(CliError::Flag {
+                    flag: "--out",
+                    value: a.out.display().to_string(),
+                    allowed: format!(
+                        "the continuation's own plan to resume it (--lengths {} --average {} --max-co {} --outer {}), or a new folder",
+                        p.lengths, p.average_lengths, p.max_co, p.outer
+                    ),
+                });
+            }
+            existing
+        }
+        Err(_) if std::fs::read_dir(&a.out).is_ok_and(|mut d| d.next().is_some()) => {
+            return Err(CliError::Flag {
+                flag: "--out",
+                value: a.out.display().to_string(),
+                allowed: "a new or empty folder, or one holding a continuation (it holds something else, left untouched)".into(),
+            });
+        }
+        Err(_) => {
+            let info = urans::write_continuation(&a.steady, &a.out, &plan)?;
+            eprintln!(
+                "wrote the continuation of {} (from its iteration {}) to {}",
+                a.steady.display(),
+                info.transient.as_ref().map_or(0.0, |p| p.from_iteration),
+                a.out.display()
+            );
+            info
+        }
+    };
+    let lu = info.length / info.inflow.speed;
+    let opts = RunOptions {
+        np: a.np,
+        ..RunOptions::default()
+    };
+    let bar = run_bar("ETA to the end time");
+    let mut progress = |t: f64, end: f64| {
+        if let Some(b) = &bar {
+            b.set_position((1000.0 * t / end).clamp(0.0, 1000.0) as u64);
+            b.set_message(format!("t = {:.2} of {:.0} L/U", t / lu, end / lu));
+        }
+    };
+    let r = hugmb_cfd::run::run_case_with_progress(&a.out, &opts, true, &mut progress)?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    sweep::record_result(&a.out, &r)?;
+    if a.json {
+        return print_json(&r);
+    }
+    let w = r.window_s.unwrap_or([f64::NAN; 2]);
+    let d = r.drift.unwrap_or([f64::NAN; 6]);
+    let mut t = Table::new(
+        &format!(
+            "{}: loads averaged over t = {:.2}..{:.2} s ({:.1}..{:.1} L/U), body axes about x = {:.3} m",
+            a.out.display(),
+            w[0],
+            w[1],
+            w[0] / lu,
+            w[1] / lu,
+            r.x_ref_m
+        ),
+        &[
+            "quantity",
+            "mean",
+            "range",
+            "drift (2nd half - 1st)",
+            "unit",
+        ],
+    );
+    let m = [r.Fx_N, r.Fy_N, r.Fz_N, r.Mx_Nm, r.My_Nm, r.Mz_Nm];
+    for (k, (name, unit)) in [
+        ("X", "N"),
+        ("Y", "N"),
+        ("Z", "N"),
+        ("K", "N m"),
+        ("M", "N m"),
+        ("N", "N m"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        t.row([
+            (*name).to_string(),
+            f(m[k], 5),
+            f(r.swing[k], 5),
+            f(d[k], 5),
+            (*unit).to_string(),
+        ]);
+    }
+    out!("{}", t.render());
+    outln!(
+        "{} (time steps {}, simulated {:.2} s, {:.0} s wall, {} cells)",
+        if r.converged {
+            "settled: the window's halves agree"
+        } else {
+            "not settled: the window's halves differ (or the run is not at its end)"
+        },
+        r.iterations,
+        r.simulated_s.unwrap_or(0.0),
+        r.wall_s,
+        r.cells
+    );
+    outln!("wrote {}", a.out.join(sweep::RESULT_FILE).display());
+    Ok(())
+}
+
 fn cylinder(a: &crate::args::CfdCylinderArgs) -> Result<()> {
     use hugmb_cfd::flow2d::{self, Cylinder2d, UnsteadyOptions};
     let spec = Cylinder2d::new(a.re, level(a.mesh), a.end)?;
