@@ -99,6 +99,11 @@ class Design:
         if s_mm is None:
             shape, (a, b) = _flat(alpha_deg, beta_deg)
             rows, flags, phases = self._d.ik(a, b, None, phase, errors)
+        elif np.ndim(s_mm) == 0:
+            # One stroke for every pose: passed once, not broadcast.
+            shape, (a, b) = _flat(alpha_deg, beta_deg)
+            s = np.array([s_mm], dtype=np.float64)
+            rows, flags, phases = self._d.ik(a, b, s, phase, errors)
         else:
             shape, (a, b, s) = _flat(alpha_deg, beta_deg, s_mm)
             rows, flags, phases = self._d.ik(a, b, s, phase, errors)

@@ -417,9 +417,11 @@ impl NativeDesign {
         let p = &self.poser;
         let (rows, flags) = match s {
             // Given strokes: four poses to a SIMD vector (Poser::ik_batch).
+            // One stroke for all (length one) is checked once.
             Some(s) => batch_chunks::<5>(py, a.len(), raise, |range, out| {
                 let r = range.clone();
-                p.ik_batch(&a[r.clone()], &b[r.clone()], &s[r], |k, row| {
+                let s = if s.len() == 1 { s } else { &s[r.clone()] };
+                p.ik_batch(&a[r.clone()], &b[r], s, |k, row| {
                     out.put(range.start + k, row.map(ik_values))
                 })
             })?,

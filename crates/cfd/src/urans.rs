@@ -24,11 +24,14 @@
 //!
 //! Assumptions, each the project's choice (none is from the paper): times
 //! are counted in body lengths of travel, L / U (2.69 s for the prototype
-//! at 0.5 m/s); by default 8 of them are run and the last 4 averaged (a
+//! at 0.5 m/s); by default 6 of them are run and the last 3 averaged (a
 //! fin's shedding at a Strouhal number of 0.2 on its chord has a period of
-//! about 0.4 L / U here, so the window holds about ten); Courant number 2
-//! with two outer correctors a step (PIMPLE), the schemes the steady case
-//! used in space. The mesh is the steady one's, so the run is only as
+//! about 0.4 L / U here, so the window holds about seven); the largest
+//! Courant number 5 with two outer correctors a step (PIMPLE, the first
+//! under-relaxed), the schemes the steady case used in space. The Courant
+//! number is set by a few small cells at the appendages' edges (the mean
+//! is about 0.015 at 5): at 2 the medium mesh's step was 3.3 ms, 6 500
+//! steps for 8 L / U. The mesh is the steady one's, so the run is only as
 //! time-accurate as its wake's cells allow (the medium mesh's wake region is
 //! level 2, 35 mm): a check of whether the steady flow is one, not a
 //! resolved unsteady wake.
@@ -80,9 +83,9 @@ pub struct UransPlan {
 impl Default for UransPlan {
     fn default() -> Self {
         UransPlan {
-            lengths: 8.0,
-            average_lengths: 4.0,
-            max_co: 2.0,
+            lengths: 6.0,
+            average_lengths: 3.0,
+            max_co: 5.0,
             outer: 2,
             tol: 0.002,
             from_case: String::new(),
@@ -112,7 +115,7 @@ impl UransPlan {
             return Err(CfdError::invalid(
                 "average_lengths",
                 self.average_lengths,
-                "0 < average <= the run's lengths",
+                "0 < average <= lengths (the window is at most the run)",
             ));
         }
         if !(self.max_co > 0.0 && self.max_co <= 20.0) {
@@ -343,8 +346,8 @@ mod tests {
     fn a_plan_is_checked_field_by_field() {
         let d = UransPlan::default();
         assert!(d.validate().is_ok());
-        assert!((d.end_s(1.345, 0.5) - 8.0 * 2.69).abs() < 1e-12);
-        assert!((d.average_from_s(1.345, 0.5) - 4.0 * 2.69).abs() < 1e-12);
+        assert!((d.end_s(1.345, 0.5) - 6.0 * 2.69).abs() < 1e-12);
+        assert!((d.average_from_s(1.345, 0.5) - 3.0 * 2.69).abs() < 1e-12);
         for (bad, field) in [
             (
                 UransPlan {

@@ -703,7 +703,7 @@ fn urans_continuation_of_a_steady_case() {
         .find_map(|l| l.strip_prefix("endTime"))
         .and_then(|v| v.trim().trim_end_matches(';').parse().ok())
         .unwrap();
-    assert!((end - 8.0 * l_u).abs() < 1e-9 * end, "{end}");
+    assert!((end - 6.0 * l_u).abs() < 1e-9 * end, "{end}");
     // The steady case's force functions, part by part, carried over.
     let steady_control = std::fs::read_to_string(steady.join("system/controlDict")).unwrap();
     for part in &info.parts {

@@ -888,13 +888,13 @@ pub struct CfdUransArgs {
     /// The steady case to continue (meshed and run, at least one iteration written).
     pub steady: PathBuf,
     /// Simulated time, in body lengths of travel (L / U).
-    #[arg(long, default_value = "8", allow_hyphen_values = true, value_parser = travel_l)]
+    #[arg(long, default_value = "6", allow_hyphen_values = true, value_parser = travel_l)]
     pub lengths: f64,
     /// The averaging window at the run's end, body lengths of travel (at most --lengths).
-    #[arg(long, default_value = "4", allow_hyphen_values = true, value_parser = travel_l)]
+    #[arg(long, default_value = "3", allow_hyphen_values = true, value_parser = travel_l)]
     pub average: f64,
-    /// The Courant number the time step is held at.
-    #[arg(long, default_value = "2", allow_hyphen_values = true, value_parser = courant)]
+    /// The largest Courant number the time step is held at.
+    #[arg(long, default_value = "5", allow_hyphen_values = true, value_parser = courant)]
     pub max_co: f64,
     /// PIMPLE outer correctors a time step.
     #[arg(long, default_value = "2", allow_hyphen_values = true, value_parser = outer_correctors)]

@@ -1043,6 +1043,28 @@ fn cfd_case_and_bad_input() {
         &["--window", "2..=10000"],
     );
     fails(&["cfd", "run", "x", "--tol", "-0.1"], &["--tol", "(0, 1)"]);
+    // A continuation in time: of a meshed steady case only, into a folder
+    // without another case, with a plan in range.
+    let c = case.to_str().unwrap();
+    let u = dir.path().join("urans");
+    let u = u.to_str().unwrap();
+    fails(
+        &["cfd", "urans", c, "--out", u],
+        &["meshed case", "hugmb cfd run"],
+    );
+    fails(&["cfd", "urans", c, "--out", c], &["--out", "steady case"]);
+    fails(
+        &["cfd", "urans", c, "--out", u, "--max-co", "50"],
+        &["--max-co", "(0, 20]"],
+    );
+    fails(
+        &["cfd", "urans", c, "--out", u, "--lengths", "2"],
+        &["average_lengths = 3", "at most the run"],
+    );
+    fails(
+        &["cfd", "urans", c, "--out", u, "--outer", "0"],
+        &["--outer", "1..=20"],
+    );
     // A wall profile of a folder that is no case names what it needs.
     fails(
         &["cfd", "wall", dir.path().to_str().unwrap()],
@@ -1687,6 +1709,54 @@ fn control_settle_and_disturbance_feed_forward() {
     assert_eq!(cold["settle_s"], 0.0);
     fails(&["control", "--settle", "-1"], &["--settle", "[0, 10]"]);
     fails(&["control", "--settle", "11"], &["--settle", "[0, 10]"]);
+}
+
+/// The quiet-sensor design (designs/quiet-sensor.toml, session 14): its
+/// recorded 20 s run (docs/VALIDATION.md) against the same loop with the
+/// prototype's sensor, so that the figure the rate goal rests on is
+/// the one the file gives.
+#[test]
+fn the_quiet_sensor_design_gives_its_recorded_rates() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../designs/quiet-sensor.toml"
+    );
+    let q = json(&[
+        "control",
+        "--design",
+        file,
+        "--reference",
+        "consistent",
+        "--json",
+    ]);
+    assert_eq!(q["observer"], "kalman-dob");
+    assert_eq!(q["settle_s"], 1.0);
+    let (angle, rate) = (
+        num(&q, "rmse_theta1_deg"),
+        num(&q, "rmse_theta1_rate_deg_s"),
+    );
+    assert!((angle - 0.0677).abs() < 0.003, "{q}");
+    assert!((rate - 0.489).abs() < 0.015, "{q}");
+    // The same loop with the prototype's 0.02 deg sensor: 0.737 deg/s.
+    let loud = std::fs::read_to_string(file).unwrap().replace(
+        "resolution_deg = 0.005\nnoise_deg = 0.01",
+        "resolution_deg = 0.01\nnoise_deg = 0.02",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let loud_file = dir.path().join("loud.toml");
+    std::fs::write(&loud_file, loud).unwrap();
+    let l = json(&[
+        "control",
+        "--design",
+        loud_file.to_str().unwrap(),
+        "--reference",
+        "consistent",
+        "--json",
+    ]);
+    assert!(
+        (num(&l, "rmse_theta1_rate_deg_s") - 0.737).abs() < 0.02,
+        "{l}"
+    );
 }
 
 /// `--coupled` flies the bow on the mechanism loop and reports it; without

@@ -249,7 +249,8 @@ impl Poser {
     }
 
     /// [`Poser::ik`] over many poses at given strokes (degrees, mm; the
-    /// slices as long as each other), four poses to a SIMD vector
+    /// slices as long as each other, or `s_mm` of length one: that stroke
+    /// for every pose, checked once), four poses to a SIMD vector
     /// ([`hugmb_mechanism::batch`]): `each(i, result)` for pose i, in order.
     /// The rows equal [`Poser::ik`]'s to a few ulp (the vector maths
     /// library's sin/cos and atan2); a pose the vector path refuses (a
@@ -266,10 +267,14 @@ impl Poser {
     ) {
         use hugmb_mechanism::batch::{LANES, inverse_roots_x4};
         let g = self.geometry();
-        let n = alpha_deg.len().min(beta_deg.len()).min(s_mm.len());
+        let one = s_mm.len() == 1;
+        let n = alpha_deg.len().min(beta_deg.len());
+        let n = if one { n } else { n.min(s_mm.len()) };
+        let s_of = |k: usize| if one { s_mm[0] } else { s_mm[k] };
         // The scalar path's stroke (checked, clamped); a refused one NaN,
         // which the vector path refuses too (and hands back to `ik`).
         let stroke = |mm: f64| self.stroke(mm).unwrap_or(f64::NAN);
+        let s_one = s_mm.first().map_or(f64::NAN, |mm| stroke(*mm));
         // Two vectors a step: their dependency chains (sin/cos, the bow
         // points, sqrt, atan2) are independent, so the processor overlaps
         // them.
@@ -282,7 +287,7 @@ impl Poser {
             for l in 0..m {
                 a[l] = alpha_deg[i + l].to_radians();
                 b[l] = beta_deg[i + l].to_radians();
-                s[l] = stroke(s_mm[i + l]);
+                s[l] = if one { s_one } else { stroke(s_mm[i + l]) };
             }
             let half = |v: &[f64; STEP], h: usize| -> [f64; LANES] {
                 [
@@ -312,7 +317,7 @@ impl Poser {
                                 .contains(Drive::new(b1.home, b2.home)),
                         }),
                         None => self
-                            .ik(alpha_deg[k], beta_deg[k], Some(s_mm[k]))
+                            .ik(alpha_deg[k], beta_deg[k], Some(s_of(k)))
                             .map(|r| IkRow::from(&r)),
                     },
                 );
@@ -510,6 +515,23 @@ mod tests {
             }
         });
         assert_eq!(last, Some(7), "the first failing pose is the NaN stroke's");
+        // One stroke for every pose: the same rows as that stroke repeated,
+        // and a refused one fails every pose with ik's error.
+        for one in [0.5 * (lo + hi), hi + 1.0] {
+            let many = vec![one; n];
+            let (mut x, mut y) = (Vec::new(), Vec::new());
+            p.ik_batch(&a, &b, &[one], |_, r| {
+                x.push(r.map_err(|e| e.to_string()));
+                std::ops::ControlFlow::Continue(())
+            });
+            p.ik_batch(&a, &b, &many, |_, r| {
+                y.push(r.map_err(|e| e.to_string()));
+                std::ops::ControlFlow::Continue(())
+            });
+            assert_eq!(x.len(), n);
+            assert_eq!(x, y, "s = {one} mm");
+            assert_eq!(x.iter().all(|r| r.is_err()), one > hi, "s = {one} mm");
+        }
     }
 
     #[test]
