@@ -252,6 +252,44 @@ impl WallFunction {
     }
 }
 
+/// Where the background mesh's lattice lies across the body's plane of
+/// symmetry (the x-z plane, y = 0).
+///
+/// `Offset`, every case through session 13 (the committed tables): the
+/// lattice shifted 0.3 h off the axis in y and z, so the hull's port and
+/// starboard sides are cut differently by the cells (at the fin's level,
+/// 0.3 of a cell). `Mirror` (session 14): the lattice symmetric about
+/// y = 0 (z stays offset), so the cells are mirror images about the x-z
+/// plane (to snappyHexMesh's own ordering) and a case at -beta meshes as
+/// the mirror of the one at +beta. On the medium mesh at beta = 0 the
+/// straight case's spurious yaw moment (a flow state the steady solver
+/// finds behind the fin) fell from 0.11 to 0.034 N m with it
+/// (docs/VALIDATION.md, session 14).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Lattice {
+    /// Shifted 0.3 h off the axis in y and z (the committed tables).
+    #[default]
+    Offset,
+    /// Symmetric about y = 0; shifted 0.3 h in z.
+    Mirror,
+}
+
+impl Lattice {
+    /// The name in manifests and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Lattice::Offset => "offset",
+            Lattice::Mirror => "mirror",
+        }
+    }
+
+    /// Whether this is the default (left out of a case's JSON).
+    pub fn is_offset(&self) -> bool {
+        *self == Lattice::Offset
+    }
+}
+
 /// The body: its surface as named closed solids, and its reference values.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Body {
@@ -628,6 +666,8 @@ pub struct CaseSpec {
     pub freestream: Freestream,
     /// The turbulent viscosity's wall condition.
     pub wall: WallFunction,
+    /// The background lattice across the plane of symmetry.
+    pub lattice: Lattice,
 }
 
 /// What the runner needs to know of a case (written beside it as
@@ -666,6 +706,10 @@ pub struct CaseInfo {
     /// before it was a choice).
     #[serde(default, skip_serializing_if = "WallFunction::is_nutk")]
     pub wall: WallFunction,
+    /// The background lattice (left out when offset: the cases written
+    /// before it was a choice).
+    #[serde(default, skip_serializing_if = "Lattice::is_offset")]
+    pub lattice: Lattice,
     /// A 3D case continued in time from a steady one ([`crate::urans`]):
     /// its run goes to the plan's end time and averages the loads over the
     /// plan's window; left out of the JSON of a steady case.
@@ -793,6 +837,7 @@ impl CaseSpec {
             section: self.body.section,
             freestream: self.freestream,
             wall: self.wall,
+            lattice: self.lattice,
             transient: None,
         }
     }
@@ -827,8 +872,13 @@ impl CaseSpec {
         let nyz = cells(2.0 * side * l + (hi[1] - lo[1]).max(hi[2] - lo[2]));
         let xmax = hi[0] + 3.0 * l + 0.3 * h;
         let xmin = xmax - nx * h;
-        let mut ymin = -0.5 * nyz * h - 0.3 * h;
-        let mut zmin = ymin;
+        let mut zmin = -0.5 * nyz * h - 0.3 * h;
+        // Symmetric about y = 0 on request (a body the lattice would not
+        // see, below, is moved off it as before).
+        let mut ymin = match self.lattice {
+            Lattice::Offset => zmin,
+            Lattice::Mirror => -0.5 * nyz * h,
+        };
         // snappyHexMesh refines towards a surface only where a line between
         // two neighbouring background cell centres crosses it, and only
         // before its distance shells: a slender body with nothing across
@@ -1281,6 +1331,7 @@ mod tests {
             np: 1,
             freestream: Freestream::Sustained,
             wall: WallFunction::Spalding,
+            lattice: Lattice::Offset,
         };
         let files = spec.files().unwrap();
         let block = &files

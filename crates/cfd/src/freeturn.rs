@@ -373,6 +373,7 @@ impl FreeTurn {
             np: 1,
             freestream: crate::Freestream::Decaying,
             wall: crate::WallFunction::Nutk,
+            lattice: crate::Lattice::Offset,
         }
     }
 

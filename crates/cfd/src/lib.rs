@@ -51,6 +51,6 @@ pub mod template;
 pub mod urans;
 pub mod wall;
 
-pub use case::{Body, CaseSpec, Freestream, Inflow, MeshLevel, WallFunction};
+pub use case::{Body, CaseSpec, Freestream, Inflow, Lattice, MeshLevel, WallFunction};
 pub use error::CfdError;
 pub use run::{CaseResult, Criterion, RunOptions, run_case};

@@ -455,6 +455,7 @@ pub fn run(
                         np: opts.np,
                         freestream,
                         wall: opts.wall,
+                        lattice: crate::Lattice::Offset,
                     }
                     .write(&dir)?;
                 }

@@ -335,6 +335,8 @@ pub struct Setup {
     pub freestream: crate::Freestream,
     /// The wall condition of nu_t of every case.
     pub wall: crate::WallFunction,
+    /// The background lattice of every case.
+    pub lattice: crate::Lattice,
 }
 
 impl Setup {
@@ -361,6 +363,7 @@ impl Setup {
             np: self.np,
             freestream: self.freestream,
             wall: self.wall,
+            lattice: self.lattice,
         }
     }
 }

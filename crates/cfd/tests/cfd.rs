@@ -37,6 +37,7 @@ fn default_spec(mesh: MeshLevel) -> CaseSpec {
         np: 1,
         freestream: hugmb_cfd::Freestream::Decaying,
         wall: hugmb_cfd::WallFunction::Nutk,
+        lattice: hugmb_cfd::Lattice::Offset,
     }
 }
 
@@ -591,6 +592,7 @@ fn sections_in_sweeps() {
         np: 1,
         freestream: hugmb_cfd::Freestream::Decaying,
         wall: hugmb_cfd::WallFunction::Nutk,
+        lattice: hugmb_cfd::Lattice::Offset,
     };
     assert!(setup.spec(&pts[1]).body.section);
     let dir = tempfile::tempdir().unwrap();
@@ -728,4 +730,61 @@ fn urans_continuation_of_a_steady_case() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("continuation already"), "{e}");
+}
+
+/// The mirror lattice: the background block symmetric about y = 0, z as
+/// the offset lattice's, the rest of the case unchanged, and the choice
+/// recorded in the case's info (left out when offset).
+#[test]
+fn a_mirror_lattice_is_symmetric_about_the_plane_of_symmetry() {
+    let bounds = |spec: &CaseSpec| -> ([f64; 3], [f64; 3], String) {
+        let files = spec.files().unwrap();
+        let block = &files
+            .iter()
+            .find(|(p, _)| p.ends_with("blockMeshDict"))
+            .unwrap()
+            .1;
+        let verts: Vec<[f64; 3]> = block
+            .lines()
+            .filter_map(|l| {
+                let t = l.trim();
+                let v: Vec<f64> = t
+                    .strip_prefix('(')?
+                    .strip_suffix(')')?
+                    .split_whitespace()
+                    .map(|x| x.parse().ok())
+                    .collect::<Option<_>>()?;
+                (v.len() == 3).then(|| [v[0], v[1], v[2]])
+            })
+            .collect();
+        assert_eq!(verts.len(), 8, "{block}");
+        let lo = [0, 1, 2].map(|k| verts.iter().map(|v| v[k]).fold(f64::INFINITY, f64::min));
+        let hi = [0, 1, 2].map(|k| verts.iter().map(|v| v[k]).fold(f64::NEG_INFINITY, f64::max));
+        let info = files
+            .iter()
+            .find(|(p, _)| p.ends_with(hugmb_cfd::case::INFO_FILE))
+            .unwrap()
+            .1
+            .clone();
+        (lo, hi, info)
+    };
+    let offset = default_spec(MeshLevel::Medium);
+    let mirror = CaseSpec {
+        lattice: hugmb_cfd::Lattice::Mirror,
+        ..offset.clone()
+    };
+    let (olo, ohi, oinfo) = bounds(&offset);
+    let (mlo, mhi, minfo) = bounds(&mirror);
+    // The offset lattice is not symmetric in y; the mirror one is, with the
+    // same width and cell count.
+    assert!((olo[1] + ohi[1]).abs() > 1e-3);
+    assert!((mlo[1] + mhi[1]).abs() < 1e-5, "{mlo:?} {mhi:?}");
+    assert!(((mhi[1] - mlo[1]) - (ohi[1] - olo[1])).abs() < 1e-5);
+    for k in [0, 2] {
+        assert!((mlo[k] - olo[k]).abs() < 1e-9 && (mhi[k] - ohi[k]).abs() < 1e-9);
+    }
+    assert!(!oinfo.contains("lattice"));
+    assert!(minfo.contains("\"lattice\": \"mirror\""), "{minfo}");
+    let info: hugmb_cfd::case::CaseInfo = serde_json::from_str(&minfo).unwrap();
+    assert_eq!(info.lattice, hugmb_cfd::Lattice::Mirror);
 }

@@ -203,6 +203,7 @@ fn section_case_as_written() {
         np: 1,
         freestream: hugmb_cfd::Freestream::Decaying,
         wall: hugmb_cfd::WallFunction::Nutk,
+        lattice: hugmb_cfd::Lattice::Offset,
     };
     let files = spec(0.0, 0.0).files().unwrap();
     let get = |rel: &str| {

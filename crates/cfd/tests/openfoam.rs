@@ -46,6 +46,7 @@ fn setup() -> Setup {
         np: 1,
         freestream: hugmb_cfd::Freestream::Decaying,
         wall: hugmb_cfd::WallFunction::Nutk,
+        lattice: hugmb_cfd::Lattice::Offset,
     }
 }
 

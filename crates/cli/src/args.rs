@@ -1261,7 +1261,16 @@ impl WallFunctionArg {
     }
 }
 
-/// The turbulence modelling choices of a case, a sweep or a Slurm export
+/// Where the background lattice lies across the hull's plane of symmetry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum LatticeArg {
+    /// Shifted 0.3 cell off the axis in y and z (the committed tables' cases).
+    Offset,
+    /// Symmetric about y = 0, so a case at -beta meshes as the mirror of +beta.
+    Mirror,
+}
+
+/// The modelling and meshing choices of a case, a sweep or a Slurm export
 /// (the defaults are the committed cases').
 #[derive(Debug, Args)]
 pub struct CfdModelArgs {
@@ -1271,12 +1280,25 @@ pub struct CfdModelArgs {
     /// The turbulent viscosity's wall condition.
     #[arg(long, value_enum, default_value = "nutk")]
     pub wall_function: WallFunctionArg,
+    /// The background lattice across the plane of symmetry (y = 0).
+    #[arg(long, value_enum, default_value = "offset")]
+    pub lattice: LatticeArg,
 }
 
 impl CfdModelArgs {
-    /// The library's values: (free stream, wall function).
-    pub fn values(&self) -> (hugmb_cfd::Freestream, hugmb_cfd::WallFunction) {
-        (self.freestream.value(), self.wall_function.value())
+    /// The library's values: (free stream, wall function, lattice).
+    pub fn values(
+        &self,
+    ) -> (
+        hugmb_cfd::Freestream,
+        hugmb_cfd::WallFunction,
+        hugmb_cfd::Lattice,
+    ) {
+        let lattice = match self.lattice {
+            LatticeArg::Offset => hugmb_cfd::Lattice::Offset,
+            LatticeArg::Mirror => hugmb_cfd::Lattice::Mirror,
+        };
+        (self.freestream.value(), self.wall_function.value(), lattice)
     }
 }
 

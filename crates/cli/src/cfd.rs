@@ -282,7 +282,7 @@ fn plan(
             check_pose(design, p.alpha_deg, p.beta_deg, p.s_mm)?;
         }
     }
-    let (freestream, wall) = model.values();
+    let (freestream, wall, lattice) = model.values();
     let setup = Setup {
         hull: hull_params(design)?,
         rho: design.file.hull.water_density_kg_m3,
@@ -290,6 +290,7 @@ fn plan(
         np,
         freestream,
         wall,
+        lattice,
     };
     Ok((points, setup))
 }
@@ -319,7 +320,7 @@ fn case(design: &Design, a: &CfdCaseArgs) -> Result<()> {
             Body::from_hull(&hull_params(design)?, att, a.s * 1e-3)
         }
     };
-    let (freestream, wall) = a.model.values();
+    let (freestream, wall, lattice) = a.model.values();
     let spec = CaseSpec {
         body,
         inflow: Inflow {
@@ -336,6 +337,7 @@ fn case(design: &Design, a: &CfdCaseArgs) -> Result<()> {
         np: a.np,
         freestream,
         wall,
+        lattice,
     };
     spec.write(&a.out)?;
     let re = a.speed * spec.body.length / spec.nu;
