@@ -83,6 +83,21 @@ def test_ik_agrees_with_an_independent_numpy_implementation(d):
         assert np.max(np.abs(got[both] - want[both])) < 1e-9
 
 
+def test_one_stroke_for_all_poses_equals_that_stroke_repeated(d):
+    a = np.linspace(-20.0, 20.0, 4099)
+    b = np.linspace(-25.0, 25.0, 4099)
+    one = d.ik(a, b, 2.0, errors="nan")
+    many = d.ik(a, b, np.full(a.shape, 2.0), errors="nan")
+    for k in ("theta1_deg", "theta2_deg", "s_mm", "ok", "in_safe_range"):
+        np.testing.assert_array_equal(one[k], many[k])
+    np.testing.assert_array_equal(
+        one["other_assembly"]["theta1_deg"], many["other_assembly"]["theta1_deg"]
+    )
+    assert one["ok"].all() and (one["s_mm"] == 2.0).all()
+    with pytest.raises(ValueError, match="stroke"):
+        d.ik(a, b, 50.0)
+
+
 def test_fk_inverts_ik_over_a_grid_and_keeps_the_shape(d):
     a, b = np.meshgrid(np.linspace(-20, 20, 9), np.linspace(-20, 20, 7), indexing="ij")
     r = d.ik(a, b)
