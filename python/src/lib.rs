@@ -15,7 +15,7 @@ use hugmb_studies::choice::{ControllerArg, ObserverArg, ProfileArg, ReferenceArg
 use hugmb_studies::pose::{IkRow, Poser};
 use hugmb_studies::vehicle::{VehicleDesign, default_cfd_rows, setup};
 use hugmb_vehicle::manoeuvre::{DepthHoldSpec, GlideSpec, SpiralSpec, TurnSpec};
-use numpy::{PyArray1, PyReadonlyArray1};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -134,12 +134,12 @@ const CHUNK: usize = 4096;
 /// that fails is NaN with ok = false, or (`raise`) the lowest failing
 /// index's error.
 #[allow(clippy::type_complexity)]
-fn batch<const K: usize>(
-    py: Python<'_>,
+fn batch<'py, const K: usize>(
+    py: Python<'py>,
     n: usize,
     raise: bool,
     f: impl Fn(usize) -> hugmb_studies::Result<([f64; K], bool)> + Sync,
-) -> PyResult<(Vec<f64>, Vec<bool>)> {
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     batch_chunks::<K>(py, n, raise, |range, out| {
         for i in range {
             if out.put(i, f(i)).is_break() {
@@ -196,45 +196,53 @@ impl<const K: usize> Put<'_, K> {
 /// [`batch`] with `f` handed a whole chunk of poses at a time (a range of
 /// indices, and where to put each pose's result: every one, unless `put`
 /// says to stop), for the batches that work on several poses at once.
-fn batch_chunks<const K: usize>(
-    py: Python<'_>,
+/// Returns the (n, K) values and the (n, 2) flags as numpy arrays.
+///
+/// The arrays are numpy's own (`zeros`), filled in place with the GIL
+/// released: numpy's allocator asks the kernel for huge pages for a large
+/// array (madvise), where a Rust `Vec` of the same 40 MB, handed over
+/// afterwards, was faulted in 4 KB pages, about 9 900 page faults a
+/// 10^6-pose `ik` (session 14; docs/PERFORMANCE.md). Zeros, not NaN: the
+/// zeroed pages are first touched by the parallel writers, not by one
+/// thread filling them here; every pose is written, a failed one with NaN.
+fn batch_chunks<'py, const K: usize>(
+    py: Python<'py>,
     n: usize,
     raise: bool,
     f: impl Fn(std::ops::Range<usize>, &mut Put<'_, K>) + Sync,
-) -> PyResult<(Vec<f64>, Vec<bool>)> {
-    let (rows, flags, first) = py.detach(|| {
-        // Zeros, not NaN: a zeroed allocation is mapped lazily (calloc), so
-        // its pages are first touched by the parallel writers below, not by
-        // one thread filling it here. Every pose is written, a failed one
-        // with NaN.
-        let mut rows = vec![0.0; n * K];
-        let mut flags = vec![false; n * 2];
-        let first = std::sync::Mutex::new(None::<(usize, String)>);
-        rows.par_chunks_mut(K * CHUNK)
-            .zip(flags.par_chunks_mut(2 * CHUNK))
-            .enumerate()
-            .for_each(|(c, (rows, flags))| {
-                let start = c * CHUNK;
-                let len = flags.len() / 2;
-                let mut put = Put {
-                    start,
-                    rows,
-                    flags,
-                    raise,
-                    first: &first,
-                };
-                f(start..start + len, &mut put);
-            });
-        (
-            rows,
-            flags,
-            first.into_inner().unwrap_or_else(|p| p.into_inner()),
-        )
-    });
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    let rows = PyArray2::<f64>::zeros(py, [n, K], false);
+    let flags = PyArray2::<bool>::zeros(py, [n, 2], false);
+    let first = {
+        let (mut rw, mut fw) = (rows.readwrite(), flags.readwrite());
+        let (rs, fs) = (
+            rw.as_slice_mut().map_err(|e| err(e.to_string()))?,
+            fw.as_slice_mut().map_err(|e| err(e.to_string()))?,
+        );
+        py.detach(|| {
+            let first = std::sync::Mutex::new(None::<(usize, String)>);
+            rs.par_chunks_mut(K * CHUNK)
+                .zip(fs.par_chunks_mut(2 * CHUNK))
+                .enumerate()
+                .for_each(|(c, (rows, flags))| {
+                    let start = c * CHUNK;
+                    let len = flags.len() / 2;
+                    let mut put = Put {
+                        start,
+                        rows,
+                        flags,
+                        raise,
+                        first: &first,
+                    };
+                    f(start..start + len, &mut put);
+                });
+            first.into_inner().unwrap_or_else(|p| p.into_inner())
+        })
+    };
     match first {
         Some((i, e)) if n > 1 => Err(err(format!("pose {i}: {e}"))),
         Some((_, e)) => Err(err(e)),
-        None => Ok((rows, flags)),
+        None => Ok((rows.into_any(), flags.into_any())),
     }
 }
 
@@ -251,15 +259,6 @@ fn ik_values(r: IkRow) -> ([f64; 5], bool) {
         ],
         r.in_safe_range,
     )
-}
-
-/// A row-major buffer as an (n, K) numpy array (no copy).
-fn table<'py, const K: usize, T: numpy::Element>(
-    py: Python<'py>,
-    v: Vec<T>,
-) -> PyResult<Bound<'py, PyAny>> {
-    let n = v.len() / K;
-    PyArray1::from_vec(py, v).call_method1("reshape", (n, K))
 }
 
 fn raise_of(errors: &str) -> PyResult<bool> {
@@ -438,7 +437,7 @@ impl NativeDesign {
                     .collect()
             })
         });
-        Ok((table::<5, _>(py, rows)?, table::<2, _>(py, flags)?, phases))
+        Ok((rows, flags, phases))
     }
 
     /// FK over flat arrays: (rows (n, 9): alpha, beta, planar alpha, planar
@@ -476,7 +475,7 @@ impl NativeDesign {
                 r.in_safe_range,
             ))
         })?;
-        Ok((table::<9, _>(py, rows)?, table::<2, _>(py, flags)?))
+        Ok((rows, flags))
     }
 
     /// The velocity model over flat arrays: rows (n, 26): theta1, theta2,
@@ -521,7 +520,7 @@ impl NativeDesign {
             v[25] = j.attitude_measure;
             Ok((v, true))
         })?;
-        Ok((table::<26, _>(py, rows)?, table::<2, _>(py, flags)?))
+        Ok((rows, flags))
     }
 
     fn driving_range<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
