@@ -305,6 +305,37 @@ pub fn write_continuation(
     Ok(info)
 }
 
+/// A continuation's run made longer or shorter (and its window moved): the
+/// plan in the case's info and the controlDict's end time, so that
+/// [`crate::run::run_case`] resumes it from its latest written time to the
+/// new end. The Courant number and the outer correctors stay (they are the
+/// numerics the run so far was made with). Returns the updated info.
+pub fn set_length(case: &Path, lengths: f64, average_lengths: f64) -> Result<CaseInfo, CfdError> {
+    let mut info = crate::run::case_info(case)?;
+    let Some(plan) = info.transient.as_mut() else {
+        return Err(CfdError::invalid(
+            "case",
+            case.display(),
+            "a continuation in time (`hugmb cfd urans`)",
+        ));
+    };
+    let new = UransPlan {
+        lengths,
+        average_lengths,
+        ..plan.clone()
+    };
+    new.validate()?;
+    *plan = new;
+    let end = plan.end_s(info.length, info.inflow.speed);
+    crate::run::set_control(case, &[("endTime", format!("{end}"))])?;
+    let text = serde_json::to_string_pretty(&info).map_err(|e| CfdError::Template {
+        template: INFO_FILE.into(),
+        what: e.to_string(),
+    })?;
+    crate::sweep::write_atomic(&case.join(INFO_FILE), &text)?;
+    Ok(info)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -730,6 +730,29 @@ fn urans_continuation_of_a_steady_case() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("continuation already"), "{e}");
+    // A longer run of it: the plan and the end time move, the numerics stay.
+    let longer = hugmb_cfd::urans::set_length(&out, 10.0, 4.0).unwrap();
+    let p = longer.transient.as_ref().unwrap();
+    assert_eq!(
+        (p.lengths, p.average_lengths, p.max_co),
+        (10.0, 4.0, plan.max_co)
+    );
+    assert_eq!(hugmb_cfd::run::case_info(&out).unwrap(), longer);
+    let control = std::fs::read_to_string(out.join("system/controlDict")).unwrap();
+    let end: f64 = control
+        .lines()
+        .find_map(|l| l.strip_prefix("endTime"))
+        .and_then(|v| v.trim().trim_end_matches(';').parse().ok())
+        .unwrap();
+    assert!((end - 10.0 * l_u).abs() < 1e-9 * end, "{end}");
+    let e = hugmb_cfd::urans::set_length(&out, 2.0, 4.0)
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("average_lengths"), "{e}");
+    let e = hugmb_cfd::urans::set_length(&steady, 10.0, 4.0)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("continuation in time"), "{e}");
 }
 
 /// The mirror lattice: the background block symmetric about y = 0, z as

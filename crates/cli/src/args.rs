@@ -902,7 +902,8 @@ pub struct CfdUransArgs {
     /// MPI ranks (1: serial).
     #[arg(long, allow_hyphen_values = true, default_value = "1", value_parser = ranks)]
     pub np: u32,
-    /// The continuation's folder: written when it holds no case, resumed when it holds one.
+    /// The continuation's folder: written when it holds no case, resumed when it holds one (a
+    /// new --lengths or --average lengthens, shortens or re-averages it).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Print JSON instead of a table.

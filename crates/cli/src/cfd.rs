@@ -472,21 +472,22 @@ fn urans(a: &crate::args::CfdUransArgs) -> Result<()> {
                 });
             };
             let same = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
-            if !(same(p.lengths, plan.lengths)
-                && same(p.average_lengths, plan.average_lengths)
-                && same(p.max_co, plan.max_co)
-                && p.outer == plan.outer)
-            {
+            if !(same(p.max_co, plan.max_co) && p.outer == plan.outer) {
                 return Err(CliError::Flag {
                     flag: "--out",
                     value: a.out.display().to_string(),
                     allowed: format!(
-                        "the continuation's own plan to resume it (--lengths {} --average {} --max-co {} --outer {}), or a new folder",
-                        p.lengths, p.average_lengths, p.max_co, p.outer
+                        "the continuation's own numerics to resume it (--max-co {} --outer {}; --lengths and --average may change), or a new folder",
+                        p.max_co, p.outer
                     ),
                 });
             }
-            existing
+            if same(p.lengths, plan.lengths) && same(p.average_lengths, plan.average_lengths) {
+                existing
+            } else {
+                // A longer (or shorter) run of the same continuation.
+                urans::set_length(&a.out, plan.lengths, plan.average_lengths)?
+            }
         }
         Err(_) if std::fs::read_dir(&a.out).is_ok_and(|mut d| d.next().is_some()) => {
             return Err(CliError::Flag {
