@@ -465,26 +465,37 @@ fn set_stop_now(case: &Path) -> Result<(), CfdError> {
     set_control(case, &[("stopAt", "writeNow".into())])
 }
 
-/// Sets entries of the case's controlDict (each line that starts with the
-/// key is replaced by `key value;`).
+/// Sets entries of the case's controlDict: each top-level line (outside
+/// every `{ }` block: a function object's own `writeInterval` is left
+/// alone) that starts with the key is replaced by `key value;`.
 pub(crate) fn set_control(case: &Path, entries: &[(&str, String)]) -> Result<(), CfdError> {
     let p = case.join("system/controlDict");
     let text = std::fs::read_to_string(&p).map_err(|e| CfdError::io(&p, e))?;
-    let new: String = text
-        .lines()
+    std::fs::write(&p, set_entries(&text, entries) + "\n").map_err(|e| CfdError::io(&p, e))
+}
+
+/// [`set_control`]'s edit of a dictionary's text.
+fn set_entries(text: &str, entries: &[(&str, String)]) -> String {
+    let mut depth = 0i64;
+    text.lines()
         .map(|l| {
             let t = l.trim_start();
-            entries
-                .iter()
-                .find(|(k, _)| {
-                    t.strip_prefix(k)
-                        .is_some_and(|r| r.starts_with(char::is_whitespace))
-                })
-                .map_or_else(|| l.to_string(), |(k, v)| format!("{k:<16}{v};"))
+            let line = if depth == 0 {
+                entries
+                    .iter()
+                    .find(|(k, _)| {
+                        t.strip_prefix(k)
+                            .is_some_and(|r| r.starts_with(char::is_whitespace))
+                    })
+                    .map_or_else(|| l.to_string(), |(k, v)| format!("{k:<16}{v};"))
+            } else {
+                l.to_string()
+            };
+            depth += l.matches('{').count() as i64 - l.matches('}').count() as i64;
+            line
         })
         .collect::<Vec<_>>()
-        .join("\n");
-    std::fs::write(&p, new + "\n").map_err(|e| CfdError::io(&p, e))
+        .join("\n")
 }
 
 /// The write interval and end of a run of `max_iter` iterations: OpenFOAM
@@ -890,6 +901,19 @@ mod tests {
         ] {
             assert!(bad.validate().is_err(), "{bad:?}");
         }
+    }
+
+    #[test]
+    fn control_edits_touch_top_level_entries_only() {
+        let text = "FoamFile { version 2.0; }\nendTime         400;\nwriteInterval   100;\nfunctions\n{\n    forces\n    {\n        writeInterval   1;\n    }\n}";
+        let out = set_entries(
+            text,
+            &[("writeInterval", "50".into()), ("endTime", "7".into())],
+        );
+        assert!(out.contains("\nwriteInterval   50;\n"), "{out}");
+        assert!(out.contains("\nendTime         7;\n"), "{out}");
+        assert!(out.contains("        writeInterval   1;"), "{out}");
+        assert_eq!(out.lines().count(), text.lines().count());
     }
 
     #[test]

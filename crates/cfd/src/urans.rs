@@ -25,8 +25,8 @@
 //! Assumptions, each the project's choice (none is from the paper): times
 //! are counted in body lengths of travel, L / U (2.69 s for the prototype
 //! at 0.5 m/s); by default 6 of them are run and the last 3 averaged (a
-//! fin's shedding at a Strouhal number of 0.2 on its chord has a period of
-//! about 0.4 L / U here, so the window holds about seven); the largest
+//! fin's shedding at a Strouhal number of 0.2 on its 0.2 m chord has a
+//! period of about 0.6 L / U here, so the window holds about five); the largest
 //! Courant number 5 with two outer correctors a step (PIMPLE, the first
 //! under-relaxed), the schemes the steady case used in space. The Courant
 //! number is set by a few small cells at the appendages' edges (the mean

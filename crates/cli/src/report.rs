@@ -726,6 +726,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
     let mut hydro_tables = vec![crate::hydro::fit_table(&hs), hb];
     hydro_tables.extend(cfd_tables);
     hydro_tables.push(mesh_pairs_table()?);
+    hydro_tables.push(steady_or_not_table()?);
     hydro_tables.push(cylinder_table()?);
     hydro_tables.push(suboff_table()?);
     hydro_tables.push(suboff_axisymmetric_table()?);
@@ -1526,6 +1527,102 @@ fn mesh_pairs_table() -> Result<Table> {
                 f(0.5 * (num(&m, "Mz_Nm") + num(&p, "Mz_Nm")), 3),
             ]);
         }
+    }
+    Ok(t)
+}
+
+/// The straight case and the +-30 deg pair on the medium mesh by lattice
+/// and solver (session 14): (case, lattice, solver, result file's text).
+/// designs/cfd/urans/; the offset lattice's steady +-30 deg pair is
+/// session 13's (designs/cfd/medium-pairs-results).
+const STEADY_OR_NOT: &[(&str, &str, &str, &str)] = &[
+    (
+        "straight",
+        "offset",
+        "steady, 400 iterations",
+        include_str!("../../../designs/cfd/urans/straight-offset-steady/result.json"),
+    ),
+    (
+        "straight",
+        "mirror",
+        "steady, 400 iterations",
+        include_str!("../../../designs/cfd/urans/straight-mirror-steady/result.json"),
+    ),
+    (
+        "beta -30",
+        "offset",
+        "steady (session 13)",
+        pair_case!(
+            "medium-pairs-results",
+            "+0.0",
+            "+0.0",
+            "-",
+            "30.0",
+            "-5.5",
+            "medium"
+        ),
+    ),
+    (
+        "beta +30",
+        "offset",
+        "steady (session 13)",
+        pair_case!(
+            "medium-pairs-results",
+            "+0.0",
+            "+0.0",
+            "+",
+            "30.0",
+            "-5.5",
+            "medium"
+        ),
+    ),
+    (
+        "beta -30",
+        "mirror",
+        "steady",
+        include_str!("../../../designs/cfd/urans/b-30-mirror-steady/result.json"),
+    ),
+];
+
+/// Is the steady flow one? The straight case and the +-30 deg pair on the
+/// medium mesh, steady and continued in time, on the offset and the mirror
+/// lattice (session 14).
+fn steady_or_not_table() -> Result<Table> {
+    let mut t = Table::new(
+        "Is the steady flow one? The medium mesh (Spalding's law, AOA 0, alpha 0) at beta = 0 and +-30 deg: side force Y and yaw moment N in all and the fin's, N and N m about mid-length; steady SIMPLE runs and their continuations in time (URANS, `hugmb cfd urans`, loads averaged over the run's last part), on the offset lattice of the committed tables and the mirror lattice (`--lattice mirror`). At beta = 0 the body's symmetry allows no Y or N (docs/VALIDATION.md, session 14)",
+        &[
+            "case",
+            "lattice",
+            "solver",
+            "iterations_or_steps",
+            "Y_N",
+            "N_Nm",
+            "fin_Y_N",
+            "fin_N_Nm",
+            "converged_or_settled",
+        ],
+    );
+    for (case, lattice, solver, text) in STEADY_OR_NOT {
+        let r: hugmb_cfd::CaseResult = committed("designs/cfd/urans", text)?;
+        let fin = r
+            .parts
+            .iter()
+            .find(|(n, _)| n == "fin")
+            .map_or([f64::NAN; 2], |(_, l)| [l.force[1], l.moment[2]]);
+        t.row([
+            case.to_string(),
+            lattice.to_string(),
+            match r.window_s {
+                Some(w) => format!("{solver}, mean over t = {:.1}..{:.1} s", w[0], w[1]),
+                None => solver.to_string(),
+            },
+            r.iterations.to_string(),
+            f(r.Fy_N, 3),
+            f(r.Mz_Nm, 3),
+            f(fin[0], 3),
+            f(fin[1], 3),
+            r.converged.to_string(),
+        ]);
     }
     Ok(t)
 }
