@@ -30,7 +30,7 @@
 //! Courant number 5 with two outer correctors a step (PIMPLE, the first
 //! under-relaxed), the schemes the steady case used in space. The Courant
 //! number is set by a few small cells at the appendages' edges (the mean
-//! is about 0.015 at 5): at 2 the medium mesh's step was 3.3 ms, 6 500
+//! is about 0.015 at 5): at 2 the medium mesh's step was 3.3 ms, 7 800
 //! steps for 8 L / U. The mesh is the steady one's, so the run is only as
 //! time-accurate as its wake's cells allow (the medium mesh's wake region is
 //! level 2, 35 mm): a check of whether the steady flow is one, not a
