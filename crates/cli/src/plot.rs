@@ -272,6 +272,22 @@ fn note_coincident(series: &[Series], b: Bounds) -> Vec<Series> {
 }
 
 #[allow(clippy::too_many_arguments)]
+/// An axis tick as plotters prints an f64 by default (its pretty
+/// printer, up to five decimals), without the minus sign of a tick that
+/// rounds to zero ("-0.0").
+fn axis_tick(v: &f64) -> String {
+    let s = plotters::data::float::FloatPrettyPrinter {
+        allow_scientific: false,
+        min_decimal: 1,
+        max_decimal: 5,
+    }
+    .print(*v);
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
+}
+
 fn draw(
     path: &Path,
     title: &str,
@@ -305,6 +321,8 @@ fn draw(
     ch.configure_mesh()
         .x_desc(xlabel)
         .y_desc(ylabel)
+        .x_label_formatter(&axis_tick)
+        .y_label_formatter(&axis_tick)
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(|x| e(x.to_string()))?;
@@ -604,4 +622,15 @@ pub fn field_map(
     .map_err(|x| e(x.to_string()))?;
     root.present().map_err(|x| e(x.to_string()))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tick_tests {
+    #[test]
+    fn a_tick_that_rounds_to_zero_has_no_sign() {
+        assert_eq!(super::axis_tick(&-1e-17), "0.0");
+        assert_eq!(super::axis_tick(&-0.05), "-0.05");
+        assert_eq!(super::axis_tick(&0.15), "0.15");
+        assert_eq!(super::axis_tick(&-2.0), "-2.0");
+    }
 }

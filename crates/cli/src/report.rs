@@ -732,6 +732,7 @@ pub fn report(design: &Design, a: &ReportArgs) -> Result<()> {
     hydro_tables.push(suboff_axisymmetric_table()?);
     hydro_tables.push(plate_table()?);
     hfigs.push(plate_figure(dir)?);
+    hfigs.push(urans_figure(dir)?);
     hfigs.push(suboff_wall_figure(dir)?);
     sections.push(Section {
         title: "Hydrodynamics and the bow's terms (Sect. 2.1, Fig 5)".into(),
@@ -1544,6 +1545,12 @@ const STEADY_OR_NOT: &[(&str, &str, &str, &str)] = &[
     ),
     (
         "straight",
+        "offset",
+        "URANS, 6 L/U from the steady 400",
+        include_str!("../../../designs/cfd/urans/straight-offset-urans-6L/result.json"),
+    ),
+    (
+        "straight",
         "mirror",
         "steady, 400 iterations",
         include_str!("../../../designs/cfd/urans/straight-mirror-steady/result.json"),
@@ -1581,6 +1588,12 @@ const STEADY_OR_NOT: &[(&str, &str, &str, &str)] = &[
         "mirror",
         "steady",
         include_str!("../../../designs/cfd/urans/b-30-mirror-steady/result.json"),
+    ),
+    (
+        "beta +30",
+        "mirror",
+        "steady",
+        include_str!("../../../designs/cfd/urans/b+30-mirror-steady/result.json"),
     ),
 ];
 
@@ -1734,6 +1747,73 @@ fn plate_table() -> Result<Table> {
 /// The local skin friction along the plate at the glider's Re, each wall
 /// treatment at the glider's y+ against the resolved wall and Schlichting's
 /// turbulent line (the committed `hugmb cfd plate`).
+/// The straight case continued in time (session 14): its yaw moment and
+/// the fin's side force against time from the steady state, beside the
+/// steady values.
+fn urans_figure(dir: &Path) -> Result<(String, String)> {
+    use crate::plot::{self, Kind, Series};
+    let text = include_str!("../../../designs/cfd/urans/straight-offset-urans-6L/history.csv");
+    let rows: Vec<[f64; 5]> = text
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let v: Vec<f64> = l.split(',').filter_map(|x| x.parse().ok()).collect();
+            (v.len() == 5).then(|| [v[0], v[1], v[2], v[3], v[4]])
+        })
+        .collect();
+    if rows.len() < 10 {
+        return Err(CliError::Flag {
+            flag: "report",
+            value: "designs/cfd/urans/straight-offset-urans-6L/history.csv".into(),
+            allowed: "the committed history (t_s, Y_N, N_Nm, fin_Y_N, fin_N_Nm)".into(),
+        });
+    }
+    let steady: hugmb_cfd::CaseResult = committed(
+        "designs/cfd/urans/straight-offset-steady",
+        include_str!("../../../designs/cfd/urans/straight-offset-steady/result.json"),
+    )?;
+    let t_end = rows.last().map_or(1.0, |r| r[0]);
+    let series = vec![
+        Series::new(
+            "yaw moment N, URANS",
+            Kind::Line,
+            rows.iter().map(|r| (r[0], r[2])).collect(),
+        ),
+        Series::new(
+            "fin's side force Y, URANS (N)",
+            Kind::Line,
+            rows.iter().map(|r| (r[0], r[3])).collect(),
+        ),
+        Series::new(
+            "yaw moment N, steady (400 iterations)",
+            Kind::Dashed,
+            vec![(0.0, steady.Mz_Nm), (t_end, steady.Mz_Nm)],
+        ),
+        Series::new(
+            "zero: what the body's symmetry asks",
+            Kind::Dashed,
+            vec![(0.0, 0.0), (t_end, 0.0)],
+        ),
+    ];
+    let fig = "urans_straight.svg";
+    plot::chart(
+        &dir.join(fig),
+        "The straight case (beta = 0, AOA 0, medium mesh) continued in time from its steady state",
+        "time from the steady state, s (L / U = 3.2 s)",
+        "N (N m) and fin Y (N)",
+        &series,
+        &[],
+    )?;
+    Ok((
+        fig.into(),
+        "The medium mesh's straight case, whose steady run settles on a yaw moment of 0.11 N m and a fin side force of \
+         -0.12 N that the body's symmetry does not allow, continued in time (URANS, `hugmb cfd urans`, offset lattice): \
+         the asymmetric state holds for about 2 L/U and then decays; over the last 3 of 6 L/U its mean is half the steady \
+         value and still falling (docs/VALIDATION.md, session 14)."
+            .into(),
+    ))
+}
+
 fn plate_figure(dir: &Path) -> Result<(String, String)> {
     use crate::plot::{self, Kind, Series};
     let rows: Vec<hugmb_cfd::plate::PlateResult> = committed(
