@@ -21,6 +21,9 @@
 //! average settled: the means of the window's two halves agree within
 //! [`UransPlan::tol`] of q A (forces) and q A L (moments), the scales of the
 //! steady test ([`crate::run::judge`]); `drift` records the difference.
+//! The means are over the written steps, not weighted by their length: in
+//! the window the step is held by the Courant limit of the same few cells,
+//! so it is constant to a fraction of a per cent.
 //!
 //! Assumptions, each the project's choice (none is from the paper): times
 //! are counted in body lengths of travel, L / U (2.69 s for the prototype
