@@ -26,18 +26,24 @@
 //! so it is constant to a fraction of a per cent.
 //!
 //! Assumptions, each the project's choice (none is from the paper): times
-//! are counted in body lengths of travel, L / U (2.69 s for the prototype
-//! at 0.5 m/s); by default 6 of them are run and the last 3 averaged (a
-//! fin's shedding at a Strouhal number of 0.2 on its 0.2 m chord has a
-//! period of about 0.6 L / U here, so the window holds about five); the largest
-//! Courant number 5 with two outer correctors a step (PIMPLE, the first
-//! under-relaxed), the schemes the steady case used in space. The Courant
-//! number is set by a few small cells at the appendages' edges (the mean
-//! is about 0.015 at 5): at 2 the medium mesh's step was 3.3 ms, 7 800
-//! steps for 8 L / U. The mesh is the steady one's, so the run is only as
-//! time-accurate as its wake's cells allow (the medium mesh's wake region is
-//! level 2, 35 mm): a check of whether the steady flow is one, not a
-//! resolved unsteady wake.
+//! are counted in body lengths of travel, L / U (3.2 s for the 1.6 m
+//! prototype at 0.5 m/s); by default 6 of them are run and the last 3
+//! averaged, which is what the slow changes of the wake behind the body
+//! need (6 L / U is one flush of the 6 L domain behind it), not any
+//! shedding period: a fin's trailing-edge shedding scales with its wake's
+//! thickness, milliseconds here, far below what these steps and the wake's
+//! cells resolve. The largest Courant number is 5 with two outer correctors
+//! a step (PIMPLE, the first under-relaxed, no residual control), the
+//! schemes the steady case used in space. The Courant number is set by a
+//! few small cells at the appendages' edges (the mean is about 0.015 at 5):
+//! at 2 the medium mesh's step was 3.3 ms, 7 800 steps for 8 L / U; whether
+//! a history's slow changes depend on it a short segment at Courant 2
+//! tells. The mesh is the steady one's, so the run is only as time-accurate
+//! as its wake's cells allow (the medium mesh's wake region is level 2, 35
+//! mm): a check of whether the steady flow is one, not a resolved unsteady
+//! wake. The settle test's 0.2 % of q A L is 0.013 N m for the prototype,
+//! about a tenth of the +-30 deg pair's antisymmetric yaw moment: read the
+//! `drift` itself, not only the flag.
 
 use std::path::{Path, PathBuf};
 
@@ -380,8 +386,8 @@ mod tests {
     fn a_plan_is_checked_field_by_field() {
         let d = UransPlan::default();
         assert!(d.validate().is_ok());
-        assert!((d.end_s(1.345, 0.5) - 6.0 * 2.69).abs() < 1e-12);
-        assert!((d.average_from_s(1.345, 0.5) - 3.0 * 2.69).abs() < 1e-12);
+        assert!((d.end_s(1.6, 0.5) - 6.0 * 3.2).abs() < 1e-12);
+        assert!((d.average_from_s(1.6, 0.5) - 3.0 * 3.2).abs() < 1e-12);
         for (bad, field) in [
             (
                 UransPlan {
