@@ -306,11 +306,8 @@ pub fn write_continuation(
     // One rank unless asked at run time; the steady case's decomposition
     // is not carried over.
     info.np = 1;
-    let text = serde_json::to_string_pretty(&info).map_err(|e| CfdError::Template {
-        template: INFO_FILE.into(),
-        what: e.to_string(),
-    })?;
-    write(INFO_FILE, text)?;
+    // Written last, atomically: a folder with it is a whole continuation.
+    crate::sweep::write_json_atomic(&out.join(INFO_FILE), &info)?;
     Ok(info)
 }
 
@@ -337,11 +334,7 @@ pub fn set_length(case: &Path, lengths: f64, average_lengths: f64) -> Result<Cas
     *plan = new;
     let end = plan.end_s(info.length, info.inflow.speed);
     crate::run::set_control(case, &[("endTime", format!("{end}"))])?;
-    let text = serde_json::to_string_pretty(&info).map_err(|e| CfdError::Template {
-        template: INFO_FILE.into(),
-        what: e.to_string(),
-    })?;
-    crate::sweep::write_atomic(&case.join(INFO_FILE), &text)?;
+    crate::sweep::write_json_atomic(&case.join(INFO_FILE), &info)?;
     Ok(info)
 }
 

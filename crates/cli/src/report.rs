@@ -1751,7 +1751,7 @@ fn plate_table() -> Result<Table> {
 /// the fin's side force against time from the steady state, beside the
 /// steady values.
 fn urans_figure(dir: &Path) -> Result<(String, String)> {
-    use crate::plot::{self, Kind, Series};
+    use crate::plot::{self, Kind, Ref, Series};
     let text = include_str!("../../../designs/cfd/urans/straight-offset-urans-6L/history.csv");
     let rows: Vec<[f64; 5]> = text
         .lines()
@@ -1772,7 +1772,6 @@ fn urans_figure(dir: &Path) -> Result<(String, String)> {
         "designs/cfd/urans/straight-offset-steady",
         include_str!("../../../designs/cfd/urans/straight-offset-steady/result.json"),
     )?;
-    let t_end = rows.last().map_or(1.0, |r| r[0]);
     let series = vec![
         Series::new(
             "yaw moment N, URANS",
@@ -1784,16 +1783,11 @@ fn urans_figure(dir: &Path) -> Result<(String, String)> {
             Kind::Line,
             rows.iter().map(|r| (r[0], r[3])).collect(),
         ),
-        Series::new(
-            "yaw moment N, steady (400 iterations)",
-            Kind::Dashed,
-            vec![(0.0, steady.Mz_Nm), (t_end, steady.Mz_Nm)],
-        ),
-        Series::new(
-            "zero: what the body's symmetry asks",
-            Kind::Dashed,
-            vec![(0.0, 0.0), (t_end, 0.0)],
-        ),
+    ];
+    let refs = [
+        Ref::H(steady.Mz_Nm, "yaw moment N, steady (400 iterations)".into()),
+        // Zero, what the body's symmetry asks: the axis's own 0.0 names it.
+        Ref::H(0.0, String::new()),
     ];
     let fig = "urans_straight.svg";
     plot::chart(
@@ -1802,7 +1796,7 @@ fn urans_figure(dir: &Path) -> Result<(String, String)> {
         "time from the steady state, s (L / U = 3.2 s)",
         "N (N m) and fin Y (N)",
         &series,
-        &[],
+        &refs,
     )?;
     Ok((
         fig.into(),
